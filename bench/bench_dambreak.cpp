@@ -57,7 +57,9 @@ Result run(const Options& o, int threads) {
   auto layout = gs::dam_break_layout({a, 2 * a, 5 * a, 2.5 * a}, {l0, 3}, fluid);
   gs::Discretisation disc{l0, 1.2 * l0, gs::KernelType::CubicSpline};
   gs::SimState state(std::move(layout.particles), layout.domain, fluid, disc, 0.1);
-  gs::wcsph::WcsphScheme scheme({10.0 * layout.reference_speed, 30, true});
+  gs::wcsph::Parameters params;
+  params.c0 = 10.0 * layout.reference_speed;
+  gs::wcsph::WcsphScheme scheme(params);
   scheme.initialise(state);
   for (int i = 0; i < o.warmup; ++i) scheme.advance(state);  // the column is moving when timing starts
   Result best{};

@@ -82,6 +82,38 @@ TEST(PairTerms, PressureAndViscosityConserveMomentum) {
   EXPECT_LT(std::abs(fz), 1e-12 * scale);
 }
 
+// Where porosity differs, Eq. (2)'s pressure term pushes the pair one way (the skeleton's P grad phi).
+// The vertical form keeps that push vertical: the streamwise momentum of the fluid is then conserved
+// exactly, and every vertical rate is the one of Eq. (2) as printed.
+TEST(PairTerms, VerticalSkeletonForceConservesStreamwiseMomentumAndKeepsVerticalRates) {
+  auto ps = lattice(12, 12, 0.2, 21);
+  std::mt19937_64 rng(22);
+  std::normal_distribution<double> g;
+  std::uniform_real_distribution<double> porosity(0.22, 1.0);
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    ps.p[i] = 2000.0 + 500.0 * g(rng);
+    ps.rho[i] = rho0 * (1.0 + 0.01 * g(rng));
+    ps.phi[i] = porosity(rng);
+  }
+  gs::NeighbourList nl(2 * h, 0.0);
+  nl.build(ps, gs::Domain{});
+  const std::size_t n = ps.size();
+  std::vector<double> drho(n), ax_eq2(n), az_eq2(n), ax_v(n), az_v(n);
+  gs::wcsph::Rates<false, false> eq2{ps, drho.data(), ax_eq2.data(), az_eq2.data(), 0.0, 0.01 * h * h};
+  gs::for_each_pair(nl, ps, gs::Domain{}, gs::CubicSpline(h), eq2);
+  gs::wcsph::Rates<false, true> vertical{ps, drho.data(), ax_v.data(), az_v.data(), 0.0, 0.01 * h * h};
+  gs::for_each_pair(nl, ps, gs::Domain{}, gs::CubicSpline(h), vertical);
+  double fx_eq2 = 0.0, fx_v = 0.0, scale = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    fx_eq2 += ps.m[i] * ax_eq2[i];
+    fx_v += ps.m[i] * ax_v[i];
+    scale += ps.m[i] * std::abs(ax_eq2[i]);
+    EXPECT_NEAR(az_v[i], az_eq2[i], 1e-9 * std::abs(az_eq2[i]));
+  }
+  EXPECT_GT(std::abs(fx_eq2), 1e-3 * scale);  // Eq. (2) as printed does not conserve it here
+  EXPECT_LT(std::abs(fx_v), 1e-12 * scale);
+}
+
 TEST(PairTerms, HydrostaticPressureGradientBalancesGravity) {
   const int nx = 20, nz = 20;
   auto ps = lattice(nx, nz, 0.0, 0);

@@ -177,7 +177,9 @@ TEST(WcsphScheme, LoneParticleFallsExactly) {
   ps.add(gs::Kind::Fluid, 0.0, 0.0, 1.0, 1000.0);
   gs::FluidProperties fluid;
   gs::SimState s(std::move(ps), gs::Domain{}, fluid, gs::Discretisation{l0, h, gs::KernelType::CubicSpline}, 0.1);
-  gs::wcsph::WcsphScheme scheme({10.0, 30, true});
+  gs::wcsph::Parameters params;
+  params.c0 = 10.0;
+  gs::wcsph::WcsphScheme scheme(params);
   scheme.initialise(s);
   for (int i = 0; i < 200; ++i) scheme.advance(s);
   const double t = s.time;
@@ -196,7 +198,9 @@ TEST(WcsphScheme, BodyForceFollowsParticlesThroughReordering) {
   ps.u.back() = 2.0;  // it crosses cell columns of walls, so sorting moves it in the arrays
   gs::FluidProperties fluid;
   gs::SimState s(std::move(ps), gs::Domain{}, fluid, gs::Discretisation{l0, h, gs::KernelType::CubicSpline}, 0.0);
-  gs::wcsph::WcsphScheme scheme({10.0, 30, true});
+  gs::wcsph::Parameters params;
+  params.c0 = 10.0;
+  gs::wcsph::WcsphScheme scheme(params);
   scheme.initialise(s);
   std::size_t moved = 0, last = s.particles.size() - 1;
   for (int i = 0; i < 300; ++i) {

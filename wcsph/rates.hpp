@@ -9,9 +9,11 @@
 
 namespace gs::wcsph {
 
-template <bool WithStress = false>
+// VerticalSkeletonForce selects the form of the pressure term (sph_terms.hpp, pressure_term).
+template <bool WithStress = false, bool VerticalSkeletonForce = false>
 struct Rates {
   static constexpr bool needs_W = false;
+  static constexpr bool with_stress = WithStress;
   const ParticleSet& ps;
   double* drho;
   double* ax;
@@ -19,18 +21,26 @@ struct Rates {
   double mu, eta2;
   const Stress* tau = nullptr;       // one per particle, in the paper's sign (see sph_terms.hpp); WithStress only
   VelocityGradient* grad = nullptr;  // one per particle, zeroed before the sweep; WithStress only
+  // The pressure the pair terms use: the particles' own, or that less a hydrostatic part which the
+  // scheme applies as a body force (Parameters::hydrostatic_split_level).
+  const double* pressure = ps.p.data();
 
   struct Acc {
     Side A;
     double drho, ax, az;
     VelocityGradient g;
   };
-  Acc begin(std::uint32_t a) const { return {load_side(ps, a), 0.0, 0.0, 0.0, {0.0, 0.0, 0.0, 0.0}}; }
+  Acc begin(std::uint32_t a) const {
+    Acc acc{load_side(ps, a), 0.0, 0.0, 0.0, {0.0, 0.0, 0.0, 0.0}};
+    acc.A.p = pressure[a];
+    return acc;
+  }
   void interact(Acc& acc, const Pair& pr) {
-    const Side B = load_side(ps, pr.b);
+    Side B = load_side(ps, pr.b);
+    B.p = pressure[pr.b];
     const PairFactors f = pair_factors(acc.A, B, pr, eta2);
     const ScalarShare c = continuity_term(acc.A, B, pr, f);
-    VectorShare m = pressure_term(acc.A, B, pr, f);
+    VectorShare m = pressure_term<VerticalSkeletonForce>(acc.A, B, pr, f);
     const VectorShare v = laminar_viscous_term(acc.A, B, pr, f, mu);
     m = {m.xa + v.xa, m.za + v.za, m.xb + v.xb, m.zb + v.zb};
     if constexpr (WithStress) {

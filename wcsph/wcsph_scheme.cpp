@@ -45,6 +45,20 @@ void WcsphScheme::preset_rates(const SimState& state, std::size_t i) {
   az_[i] = fluid ? state.fluid.gz : 0.0;
 }
 
+template <class Group>
+void WcsphScheme::sweep_pairs(SimState& state) {
+  const double h = state.discretisation.h;
+  Group rates{state.particles, drho_.data(), ax_.data(), az_.data(), state.fluid.mu(), 0.01 * h * h};
+  if (params_.hydrostatic_split_level) rates.pressure = p_pair_.data();
+  if constexpr (Group::with_stress) {
+    rates.tau = tau_.data();
+    rates.grad = grad_.data();
+  }
+  with_kernel(state.discretisation.kernel, h, [&](const auto& kernel) {
+    for_each_pair(state.neighbours, state.particles, state.domain, kernel, rates);
+  });
+}
+
 void WcsphScheme::sweep_rates(SimState& state) {
   auto& ps = state.particles;
   if (!rates_preset_) {
@@ -52,26 +66,47 @@ void WcsphScheme::sweep_rates(SimState& state) {
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i) preset_rates(state, i);
   }
-  const double h = state.discretisation.h;
+  const bool vertical = state.porous && state.porous->vertical_skeleton_force();
+  if (params_.hydrostatic_split_level) split_pressure(state);
   if (!state.turbulence) {
-    Rates<> rates{ps, drho_.data(), ax_.data(), az_.data(), state.fluid.mu(), 0.01 * h * h};
-    with_kernel(state.discretisation.kernel, h,
-                [&](const auto& kernel) { for_each_pair(state.neighbours, ps, state.domain, kernel, rates); });
+    if (vertical)
+      sweep_pairs<Rates<false, true>>(state);
+    else
+      sweep_pairs<Rates<false, false>>(state);
   } else {
     // The stress of this sweep comes from the gradient of the previous one (half a step earlier).
     const std::size_t n = ps.size();
     grad_.assign(n, VelocityGradient{0.0, 0.0, 0.0, 0.0});
     tau_.resize(n, Stress{0.0, 0.0, 0.0});
-    Rates<true> rates{ps,           drho_.data(), ax_.data(),  az_.data(), state.fluid.mu(),
-                      0.01 * h * h, tau_.data(),  grad_.data()};
-    with_kernel(state.discretisation.kernel, h,
-                [&](const auto& kernel) { for_each_pair(state.neighbours, ps, state.domain, kernel, rates); });
+    if (vertical)
+      sweep_pairs<Rates<true, true>>(state);
+    else
+      sweep_pairs<Rates<true, false>>(state);
     const TurbulenceClosure& closure = *state.turbulence;
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i)
       tau_[i] = ps.kind[i] == Kind::Fluid ? closure.stress(ps.rho[i], grad_[i], ps.z[i]) : Stress{0.0, 0.0, 0.0};
   }
+  if (params_.hydrostatic_split_level) add_hydrostatic_force(state);
   rates_preset_ = false;
+}
+
+void WcsphScheme::split_pressure(const SimState& state) {
+  const auto& ps = state.particles;
+  const std::size_t n = ps.size();
+  const double level = *params_.hydrostatic_split_level, k = state.fluid.rho0 * std::abs(state.fluid.gz);
+  p_pair_.resize(n);
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) p_pair_[i] = ps.p[i] - k * std::max(0.0, level - ps.z[i]);
+}
+
+void WcsphScheme::add_hydrostatic_force(const SimState& state) {
+  const auto& ps = state.particles;
+  const std::size_t n = ps.size();
+  const double level = *params_.hydrostatic_split_level, k = state.fluid.rho0 * std::abs(state.fluid.gz);
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i)
+    if (ps.kind[i] == Kind::Fluid && ps.z[i] < level) az_[i] += k / ps.rho[i];
 }
 
 void WcsphScheme::permute_stress(const std::vector<std::uint32_t>& order) {
@@ -202,9 +237,16 @@ std::string WcsphScheme::summary_toml() const {
   return fmt::format("sound_speed = {:.6g}\nshepard_interval = {}", params_.c0, params_.shepard_interval);
 }
 
+void WcsphScheme::snapshot_fields(const SimState& state, std::vector<io::ScalarField>& fields) {
+  if (!state.turbulence) return;
+  shear_out_.assign(state.particles.size(), 0.0);
+  for (std::size_t i = 0; i < std::min(tau_.size(), shear_out_.size()); ++i) shear_out_[i] = -tau_[i].xz;
+  fields.push_back({"modelled_shear_stress", "Pa", shear_out_});
+}
+
 std::size_t WcsphScheme::bytes() const {
   std::size_t b = 0;
-  for (const auto* v : {&drho_, &ax_, &az_, &x0_, &z0_, &u0_, &w0_, &rho0_, &drag_})
+  for (const auto* v : {&drho_, &ax_, &az_, &x0_, &z0_, &u0_, &w0_, &rho0_, &drag_, &p_pair_})
     b += v->capacity() * sizeof(double);
   return b;
 }

@@ -3,6 +3,7 @@
 // (Monaghan 1989) and a Shepard density filter. In a porous medium the drag of Eq. (6) is
 // semi-implicit: each half step divides the velocity by 1 + dt/2 K, K = K_v + K_d |u^n|, and the
 // corrector's f^{n+1} = 2 f^{n+1/2} - f^n then keeps a steady drag balance exact.
+#include <optional>
 #include <vector>
 
 #include "equations/shepard.hpp"
@@ -17,6 +18,11 @@ struct Parameters {
   // Wall particles never drop below rho0, so a dry or draining wall cannot pull fluid onto it.
   // Inactive under water (the paper's flume bottom); needed where walls emerge (dam break).
   bool clamp_wall_density = true;
+  // Hydrostatic split: below this level the pair terms see P - rho0 |g_z| (level - z) and the
+  // hydrostatic part acts as the body force rho0 |g_z| / rho upward, which is the same gradient exactly.
+  // The symmetric pressure term then no longer multiplies the depth's pressure into the lattice's
+  // shear anisotropy (docs/model-choices.md). Off when not set.
+  std::optional<double> hydrostatic_split_level;
 };
 
 class WcsphScheme final : public PressureScheme {
@@ -28,6 +34,9 @@ class WcsphScheme final : public PressureScheme {
   [[nodiscard]] std::string summary() const override;
   [[nodiscard]] std::string summary_toml() const override;
   [[nodiscard]] std::size_t bytes() const override;
+  // With a turbulence closure: "modelled_shear_stress", rho nu_t (du/dz + dw/dx) = -tau_xz (Pa),
+  // from the last sweep (zero before the first step).
+  void snapshot_fields(const SimState& state, std::vector<io::ScalarField>& fields) override;
   [[nodiscard]] const Parameters& parameters() const { return params_; }
 
  private:
@@ -39,6 +48,11 @@ class WcsphScheme final : public PressureScheme {
   void preset_rates(const SimState& state, std::size_t i);
   // Adds the pair terms of Eqs. (1)-(2) to the preset rates.
   void sweep_rates(SimState& state);
+  template <class Group>
+  void sweep_pairs(SimState& state);
+  // Parameters::hydrostatic_split_level: the pair pressure before a sweep, the body force after it.
+  void split_pressure(const SimState& state);
+  void add_hydrostatic_force(const SimState& state);
   void resize(std::size_t n);
   // Carries the turbulent stress along when the neighbour list reorders the particles.
   void permute_stress(const std::vector<std::uint32_t>& order);
@@ -54,6 +68,8 @@ class WcsphScheme final : public PressureScheme {
   std::vector<double> drag_;                      // K_v + K_d |u^n| per particle, 1/s (porous media only)
   std::vector<Stress> tau_, tau_scratch_;         // turbulent stress per particle (paper's sign), from the last sweep
   std::vector<VelocityGradient> grad_;            // velocity gradient summed by the last sweep
+  std::vector<double> shear_out_;                 // snapshot copy of -tau_xz
+  std::vector<double> p_pair_;                    // pressure the pair terms see under a hydrostatic split
 };
 
 }  // namespace gs::wcsph

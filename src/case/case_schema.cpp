@@ -91,6 +91,10 @@ void bed_section(config::Schema& s) {
       .when("geometry.type", porous_media);
   s.real("bed.drag_coefficient", 0.9, "-", "drag coefficient C_d in the roughness layer (Eq. 5)", Range{}.at_least(0))
       .when("geometry.type", porous_bed);
+  s.string("bed.skeleton_pressure_force", "vertical", {"vertical", "eq2"},
+           "the share of Eq. (2)'s pressure term that the porosity change adds (the skeleton's P grad phi): "
+           "vertical, as grad phi is in a layered bed, or eq2, all components as printed (docs/model-choices.md)")
+      .when("geometry.type", porous_bed);
 }
 
 void turbulence_section(config::Schema& s) {
@@ -171,6 +175,10 @@ void wcsph_section(config::Schema& s) {
   s.boolean("wcsph.clamp_wall_density", true,
             "keep wall particles at or above rho0, so that a wall never pulls fluid (as DualSPHysics does); "
             "inactive under water");
+  s.real("wcsph.hydrostatic_split_level", 0.0, "m",
+         "when given, below this level the pressure term sees P less the hydrostatic increment, which acts as "
+         "a body force instead (an exact split that cuts the lattice's pressure shear stress, "
+         "docs/model-choices.md); when not given, off");
   s.integer("wcsph.shepard_interval", 30, "-", "steps between Shepard density filters (0: never)", Range{}.at_least(0));
 }
 

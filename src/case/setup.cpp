@@ -132,6 +132,7 @@ std::unique_ptr<PressureScheme> make_scheme(const config::CaseFile& c, double re
         {c.locate("wcsph.sound_speed", "the case has no reference speed (no driving force): give the speed of sound")});
   p.shepard_interval = static_cast<int>(c.integer("wcsph.shepard_interval"));
   p.clamp_wall_density = c.boolean("wcsph.clamp_wall_density");
+  if (c.given("wcsph.hydrostatic_split_level")) p.hydrostatic_split_level = c.real("wcsph.hydrostatic_split_level");
   return std::make_unique<wcsph::WcsphScheme>(p);
 }
 
@@ -146,7 +147,7 @@ CaseSetup set_up(const config::CaseFile& c) {
   std::optional<PorousMedium> medium;
   if (type == "uniform_channel") {
     bed = bed_closures(c);
-    medium = PorousMedium::layered(bed->porosity, bed->drag);
+    medium = PorousMedium::layered(bed->porosity, bed->drag, c.string("bed.skeleton_pressure_force") == "vertical");
   } else if (type == "porous_box") {
     medium = PorousMedium::uniform(c.real("bed.porosity"), drag_law(c));
   }

@@ -11,10 +11,14 @@ namespace gs {
 
 class PorousMedium {
  public:
-  static PorousMedium layered(const PorosityProfile& profile, const DragLaw& drag) {
-    return PorousMedium(profile, 1.0, drag);
+  // vertical_skeleton_force: the skeleton's share of the pressure term acts along grad phi, which is
+  // vertical in a layered bed (sph_terms.hpp, pressure_term); false keeps Eq. (2) as printed.
+  static PorousMedium layered(const PorosityProfile& profile, const DragLaw& drag, bool vertical_skeleton_force) {
+    return PorousMedium(profile, 1.0, drag, vertical_skeleton_force);
   }
-  static PorousMedium uniform(double phi, const DragLaw& drag) { return PorousMedium(std::nullopt, phi, drag); }
+  static PorousMedium uniform(double phi, const DragLaw& drag) {
+    return PorousMedium(std::nullopt, phi, drag, false);
+  }
 
   [[nodiscard]] double porosity(double z) const { return profile_ ? (*profile_)(z) : phi_; }
   // K_v and K_d of Eq. (6) at elevation z for porosity phi: form drag alone in the roughness layer.
@@ -23,13 +27,15 @@ class PorousMedium {
     return drag_.coefficients(phi, roughness);
   }
   [[nodiscard]] const DragLaw& drag_law() const { return drag_; }
+  [[nodiscard]] bool vertical_skeleton_force() const { return vertical_skeleton_force_; }
 
  private:
-  PorousMedium(std::optional<PorosityProfile> profile, double phi, const DragLaw& drag)
-      : profile_(std::move(profile)), phi_(phi), drag_(drag) {}
+  PorousMedium(std::optional<PorosityProfile> profile, double phi, const DragLaw& drag, bool vertical)
+      : profile_(std::move(profile)), phi_(phi), drag_(drag), vertical_skeleton_force_(vertical) {}
   std::optional<PorosityProfile> profile_;
   double phi_;
   DragLaw drag_;
+  bool vertical_skeleton_force_;
 };
 
 }  // namespace gs

@@ -42,10 +42,21 @@ inline ScalarShare continuity_term(const Side& A, const Side& B, const Pair& pr,
 
 // Eq. (2), first term: - sum_b m_b/phi_b (P_a + P_b)/(rho_a rho_b) grad_a W_ab.
 // (m_b / phi_b = m_b phi_a / (phi_a phi_b).)
+// The weight splits as 1/phi_b = (1/phi_a + 1/phi_b)/2 + (1/phi_b - 1/phi_a)/2. The first half conserves
+// the pair's momentum; the second pushes a and b the same way and is the pressure force the solid
+// skeleton exerts where the porosity changes (P grad phi in the continuum). With VerticalSkeletonForce
+// that second half keeps only its vertical component, which is exact for a horizontally layered bed
+// (docs/model-choices.md, "Pressure force of the skeleton"); the vertical forces are those of Eq. (2).
+template <bool VerticalSkeletonForce = false>
 inline VectorShare pressure_term(const Side& A, const Side& B, const Pair& pr, const PairFactors& f) {
   const double s = (A.p + B.p) * f.inv_rho2 * pr.F * f.inv_phi2;
-  const double sa = -B.m * A.phi * s, sb = A.m * B.phi * s;
-  return {sa * pr.dx, sa * pr.dz, sb * pr.dx, sb * pr.dz};
+  if constexpr (!VerticalSkeletonForce) {
+    const double sa = -B.m * A.phi * s, sb = A.m * B.phi * s;
+    return {sa * pr.dx, sa * pr.dz, sb * pr.dx, sb * pr.dz};
+  } else {
+    const double mean = 0.5 * (A.phi + B.phi) * s, skeleton = -0.5 * (A.phi - B.phi) * s * pr.dz;
+    return {-B.m * mean * pr.dx, B.m * (skeleton - mean * pr.dz), A.m * mean * pr.dx, A.m * (skeleton + mean * pr.dz)};
+  }
 }
 
 // Eq. (2), third term (laminar viscosity):

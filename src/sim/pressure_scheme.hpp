@@ -5,6 +5,9 @@
 #include <cstddef>
 #include <string>
 #include <string_view>
+#include <vector>
+
+#include "io/snapshot_writer.hpp"
 
 #include "sim/phase_times.hpp"
 #include "sim/state.hpp"
@@ -31,6 +34,12 @@ class PressureScheme {
   // The same numbers as TOML lines for the run's summary.toml (e.g. "sound_speed = 14.98").
   [[nodiscard]] virtual std::string summary_toml() const = 0;
   [[nodiscard]] virtual std::size_t bytes() const = 0;
+  // Per-particle fields the scheme adds to each snapshot (e.g. the modelled turbulent shear stress),
+  // valid until the next advance().
+  virtual void snapshot_fields(const SimState& state, std::vector<io::ScalarField>& fields) {
+    (void)state;
+    (void)fields;
+  }
   // Where the wall time of advance() went, summed over all steps so far.
   [[nodiscard]] const PhaseTimes& times() const { return times_; }
   PhaseTimes& times() { return times_; }

@@ -44,7 +44,7 @@ Runner::Runner(SimState& state, PressureScheme& scheme, OutputPlan plan, io::Log
 
 namespace {
 
-void write_snapshot(io::SnapshotWriter& w, const SimState& s, std::vector<std::int32_t>& kind) {
+void write_snapshot(io::SnapshotWriter& w, const SimState& s, PressureScheme& scheme, std::vector<std::int32_t>& kind) {
   const auto& ps = s.particles;
   kind.assign(ps.kind.size(), 0);
   for (std::size_t i = 0; i < ps.size(); ++i) kind[i] = static_cast<std::int32_t>(ps.kind[i]);
@@ -55,6 +55,7 @@ void write_snapshot(io::SnapshotWriter& w, const SimState& s, std::vector<std::i
   snap.z = ps.z;
   snap.scalars = {
       {"density", "kg/m^3", ps.rho}, {"pressure", "Pa", ps.p}, {"mass", "kg/m", ps.m}, {"porosity", "-", ps.phi}};
+  scheme.snapshot_fields(s, snap.scalars);
   snap.vectors = {{"velocity", "m/s", ps.u, ps.w}};
   snap.ints = {{"kind", kind}};
   w.write(snap);
@@ -107,7 +108,7 @@ RunSummary Runner::run(double end_time, bool progress_on_terminal) {
     }
   };
   auto snapshot = [&] {
-    if (out.snapshots) write_snapshot(*out.snapshots, state_, out.kind);
+    if (out.snapshots) write_snapshot(*out.snapshots, state_, scheme_, out.kind);
   };
 
   scheme_.initialise(state_);
