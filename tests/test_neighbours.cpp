@@ -37,6 +37,22 @@ PairSet brute_force(const gs::ParticleSet& ps, const gs::Domain& d, double radiu
   return s;
 }
 
+// Pairs within radius (s_a + s_b)/2, with s = min(max_scale, 1/sqrt(phi)).
+PairSet brute_force_scaled(const gs::ParticleSet& ps, const gs::Domain& d, double radius, double max_scale) {
+  PairSet s;
+  auto scale = [&](std::size_t i) { return std::min(max_scale, 1.0 / std::sqrt(ps.phi[i])); };
+  for (std::size_t a = 0; a < ps.size(); ++a)
+    for (std::size_t b = a + 1; b < ps.size(); ++b) {
+      if (ps.kind[a] == gs::Kind::Wall && ps.kind[b] == gs::Kind::Wall) continue;
+      const double dx = d.wrap_dx(ps.x[a] - ps.x[b]), dz = ps.z[a] - ps.z[b], r = radius * 0.5 * (scale(a) + scale(b));
+      if (dx * dx + dz * dz < r * r) {
+        const long ia = static_cast<long>(ps.u[a]), ib = static_cast<long>(ps.u[b]);
+        s.insert({std::min(ia, ib), std::max(ia, ib)});
+      }
+    }
+  return s;
+}
+
 PairSet listed(const gs::NeighbourList& nl, const gs::ParticleSet& ps) {
   PairSet s;
   for (std::size_t a = 0; a < ps.size(); ++a)
@@ -70,6 +86,21 @@ TEST(NeighbourList, MatchesBruteForceWithPeriodicX) {
     for (auto n = nl.offsets()[a]; n < nl.offsets()[a + 1]; ++n)
       across |= std::abs(ps.x[a] - ps.x[nl.partners()[n]]) > 0.5;
   EXPECT_TRUE(across);
+}
+
+TEST(NeighbourList, ScaledSmoothingMatchesBruteForceWithPairMeanRadius) {
+  auto ps = random_particles(3000, 1.0, 0.5, 3, 0.2);
+  std::mt19937_64 rng(4);
+  std::uniform_real_distribution<double> porosity(0.15, 1.0);
+  for (std::size_t i = 0; i < ps.size(); ++i) ps.phi[i] = porosity(rng);
+  const gs::Domain d{true, 0.0, 1.0};
+  gs::NeighbourList nl(0.03, 0.1);
+  nl.scale_smoothing_with_porosity(1.0 / std::sqrt(0.22));  // phi below 0.22 is capped
+  nl.build(ps, d);
+  EXPECT_EQ(listed(nl, ps), brute_force_scaled(ps, d, nl.radius(), 1.0 / std::sqrt(0.22)));
+  ASSERT_EQ(nl.smoothing_scale().size(), ps.size());
+  for (std::size_t i = 0; i < ps.size(); ++i)
+    EXPECT_DOUBLE_EQ(nl.smoothing_scale()[i], std::min(1.0 / std::sqrt(0.22), 1.0 / std::sqrt(ps.phi[i])));
 }
 
 TEST(NeighbourList, SortsParticlesByCell) {

@@ -127,6 +127,37 @@ TEST(PairTerms, HydrostaticPressureGradientBalancesGravity) {
   }
 }
 
+// With the smoothing length scaled as h/sqrt(phi), a porous lattice of spacing l0/sqrt(phi) has the
+// neighbourhood of a clear-water one: the hydrostatic gradient is as accurate as at phi = 1.
+TEST(PairTerms, ScaledSmoothingKeepsTheHydrostaticBalanceOfAPorousLattice) {
+  const int nx = 20, nz = 20;
+  const double phi = 0.22, s = l0 / std::sqrt(phi), g = 9.81, H = nz * s;
+  gs::ParticleSet ps;
+  for (int i = 0; i < nx; ++i)
+    for (int j = 0; j < nz; ++j) {
+      ps.add(gs::Kind::Fluid, (i + 0.5) * s, (j + 0.5) * s, rho0 * phi * s * s, rho0, phi);
+      ps.p.back() = rho0 * g * (H - ps.z.back());
+    }
+  auto run = [&](bool scaled) {
+    gs::NeighbourList nl(2 * h, 0.0);
+    if (scaled) nl.scale_smoothing_with_porosity(1.0 / std::sqrt(phi));
+    gs::ParticleSet copy = ps;
+    nl.build(copy, gs::Domain{});
+    std::vector<double> drho(copy.size()), ax(copy.size()), az(copy.size());
+    gs::wcsph::Rates<> group{copy, drho.data(), ax.data(), az.data(), 0.0, 0.01 * h * h};
+    gs::for_each_pair(nl, copy, gs::Domain{}, gs::CubicSpline(h), group);
+    double worst = 0.0;
+    for (std::size_t i = 0; i < copy.size(); ++i) {
+      const double x = copy.x[i], z = copy.z[i];
+      if (x > 4 * s && x < (nx - 4) * s && z > 4 * s && z < (nz - 4) * s)
+        worst = std::max(worst, std::abs(az[i] - g) / g);
+    }
+    return worst;
+  };
+  EXPECT_LT(run(true), 0.02);  // as on the clear-water lattice (HydrostaticPressureGradientBalancesGravity)
+  EXPECT_GT(run(false), 0.1);  // four neighbours at h = 1.2 l0: far off
+}
+
 TEST(PairTerms, ContinuityGivesMinusRhoDivergence) {
   // u = (s x, s z): div u = 2 s, so d rho/dt = -2 s rho.
   const int nx = 20, nz = 20;

@@ -147,6 +147,11 @@ void numerics_section(config::Schema& s) {
   s.real("numerics.particle_spacing", std::nullopt, "m", "clear-water particle spacing l0", Range{}.above(0));
   s.real("numerics.smoothing_ratio", 1.2, "-", "smoothing length over particle spacing, h / l0",
          Range{}.at_least(1.0).at_most(3.0));
+  s.string("numerics.smoothing_in_porous_media", "scaled", {"scaled", "fixed"},
+           "scaled: a fluid particle's smoothing length is h / sqrt(phi), so that it keeps its neighbours as "
+           "the particles space out to l0 / sqrt(phi) (a pair uses the mean of its two); fixed: h everywhere, "
+           "as the paper states (docs/model-choices.md)")
+      .when("geometry.type", porous_media);
   s.string("numerics.kernel", "cubic_spline", {"cubic_spline", "wendland_c2"},
            "smoothing kernel (cubic spline of Monaghan & Lattanzio 1985, or Wendland C2)");
   s.real("numerics.end_time", std::nullopt, "s", "simulated time to run to", Range{}.above(0));

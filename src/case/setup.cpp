@@ -39,6 +39,13 @@ double interpolate_profile(const ColumnProfile& p, double z) {
 }
 
 // The speed at which a body force f balances the drag: f = (K_v + K_d u) u.
+// The largest h_a / h of the case: 1/sqrt(phi0) when the smoothing length scales in a porous medium.
+double largest_smoothing_scale(const config::CaseFile& c) {
+  if (!c.applies("numerics.smoothing_in_porous_media") || c.string("numerics.smoothing_in_porous_media") != "scaled")
+    return 1.0;
+  return 1.0 / std::sqrt(c.real("bed.porosity"));
+}
+
 double ergun_speed(const DragLaw::Coefficients& k, double f) {
   if (k.kd == 0.0) return k.kv > 0.0 ? f / k.kv : 0.0;
   return (-k.kv + std::sqrt(k.kv * k.kv + 4.0 * k.kd * f)) / (2.0 * k.kd);
@@ -63,12 +70,14 @@ void check_consistency(const config::CaseFile& c) {
                                                c.real(key), l0, std::max(1.0, n) * l0, (n + 1) * l0)));
   }
   const auto layers = c.integer("geometry.wall_layers");
-  const auto needed = static_cast<std::int64_t>(std::ceil(2.0 * h / l0 - 1e-9));
+  // A wall particle and a fluid particle of smoothing length h_f reach each other within h + h_f.
+  const double support = h * (1.0 + largest_smoothing_scale(c));
+  const auto needed = static_cast<std::int64_t>(std::ceil(support / l0 - 1e-9));
   if (layers < needed)
     errors.push_back(c.locate("geometry.wall_layers",
-                              fmt::format("{} layers leave the kernel support (2h = {:.3g} l0) of fluid next to a wall "
+                              fmt::format("{} layers leave the kernel support ({:.3g} l0) of fluid next to a wall "
                                           "truncated; at least {} are needed",
-                                          layers, 2.0 * h / l0, needed)));
+                                          layers, support / l0, needed)));
   double area = 0.0;
   if (type == "dam_break" || type == "still_water") {
     const double L = c.real("geometry.tank_length"), H = c.real("geometry.tank_height");
@@ -161,6 +170,8 @@ CaseSetup set_up(const config::CaseFile& c) {
   CaseSetup s;
   s.state = std::make_unique<SimState>(std::move(layout.particles), layout.domain, fluid, disc,
                                        c.real("numerics.neighbour_skin"));
+  if (const double scale = largest_smoothing_scale(c); scale > 1.0)
+    s.state->neighbours.scale_smoothing_with_porosity(scale);
   s.state->time_step = {c.real("numerics.cfl"), c.real("numerics.viscous_number"), c.real("numerics.force_number"),
                         c.real("numerics.max_time_step")};
   s.reference_speed = layout.reference_speed;

@@ -16,9 +16,7 @@ class PorousMedium {
   static PorousMedium layered(const PorosityProfile& profile, const DragLaw& drag, bool vertical_skeleton_force) {
     return PorousMedium(profile, 1.0, drag, vertical_skeleton_force);
   }
-  static PorousMedium uniform(double phi, const DragLaw& drag) {
-    return PorousMedium(std::nullopt, phi, drag, false);
-  }
+  static PorousMedium uniform(double phi, const DragLaw& drag) { return PorousMedium(std::nullopt, phi, drag, false); }
 
   [[nodiscard]] double porosity(double z) const { return profile_ ? (*profile_)(z) : phi_; }
   // K_v and K_d of Eq. (6) at elevation z for porosity phi: form drag alone in the roughness layer.

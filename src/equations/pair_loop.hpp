@@ -29,7 +29,9 @@ struct Pair {
 
 namespace detail {
 
-template <bool Periodic, class Kernel, class Group>
+// Scaled: per-particle smoothing lengths (NeighbourList::smoothing_scale); a pair's kernel has the
+// mean of its two, h_ab = h (s_a + s_b) / 2.
+template <bool Periodic, bool Scaled, class Kernel, class Group>
 void for_each_pair(const NeighbourList& nl, const ParticleSet& ps, const Domain& domain, const Kernel& kernel,
                    Group& group) {
   const auto& offsets = nl.offsets();
@@ -40,6 +42,7 @@ void for_each_pair(const NeighbourList& nl, const ParticleSet& ps, const Domain&
   const double* z = ps.z.data();
   const int nblocks = static_cast<int>(blocks.size()) - 1;
   const double period = domain.period(), half_period = 0.5 * period;
+  const double* scale = nl.smoothing_scale().data();
 
   auto run_block = [&](int k) {
     for (std::uint32_t a = blocks[k]; a < blocks[k + 1]; ++a) {
@@ -51,11 +54,21 @@ void for_each_pair(const NeighbourList& nl, const ParticleSet& ps, const Domain&
         if constexpr (Periodic) dx = dx > half_period ? dx - period : (dx < -half_period ? dx + period : dx);
         const double dz = za - z[b];
         const double r2 = dx * dx + dz * dz;
-        if (r2 >= support2) continue;  // pairs within the skin only
-        const double r = std::sqrt(r2);
-        Pair pr{a, b, dx, dz, r2, kernel.F(r), 0.0};
-        if constexpr (Group::needs_W) pr.W = kernel.W(r);
-        group.interact(acc, pr);
+        if constexpr (Scaled) {
+          const double sab = 0.5 * (scale[a] + scale[b]);
+          if (r2 >= support2 * sab * sab) continue;
+          const Kernel k(kernel.h * sab);
+          const double r = std::sqrt(r2);
+          Pair pr{a, b, dx, dz, r2, k.F(r), 0.0};
+          if constexpr (Group::needs_W) pr.W = k.W(r);
+          group.interact(acc, pr);
+        } else {
+          if (r2 >= support2) continue;  // pairs within the skin only
+          const double r = std::sqrt(r2);
+          Pair pr{a, b, dx, dz, r2, kernel.F(r), 0.0};
+          if constexpr (Group::needs_W) pr.W = kernel.W(r);
+          group.interact(acc, pr);
+        }
       }
       group.finish(a, acc);
     }
@@ -75,10 +88,15 @@ void for_each_pair(const NeighbourList& nl, const ParticleSet& ps, const Domain&
 template <class Kernel, class Group>
 void for_each_pair(const NeighbourList& nl, const ParticleSet& ps, const Domain& domain, const Kernel& kernel,
                    Group& group) {
-  if (domain.periodic_x)
-    detail::for_each_pair<true>(nl, ps, domain, kernel, group);
+  const bool scaled = !nl.smoothing_scale().empty();
+  if (domain.periodic_x && scaled)
+    detail::for_each_pair<true, true>(nl, ps, domain, kernel, group);
+  else if (domain.periodic_x)
+    detail::for_each_pair<true, false>(nl, ps, domain, kernel, group);
+  else if (scaled)
+    detail::for_each_pair<false, true>(nl, ps, domain, kernel, group);
   else
-    detail::for_each_pair<false>(nl, ps, domain, kernel, group);
+    detail::for_each_pair<false, false>(nl, ps, domain, kernel, group);
 }
 
 }  // namespace gs

@@ -51,11 +51,13 @@ void ShepardFilter::apply(const NeighbourList& nl, ParticleSet& ps, const Domain
   detail::ShepardSums sums{ps, num_.data(), den_.data()};
   for_each_pair(nl, ps, domain, kernel, sums);
   const double w0 = kernel.W(0.0);
+  const std::vector<double>& scale = nl.smoothing_scale();  // W(0) scales as 1/h^2
 #pragma omp parallel for schedule(static)
   for (std::size_t a = 0; a < n; ++a) {
     if (ps.kind[a] != Kind::Fluid) continue;
     const double va = ps.m[a] / ps.phi[a];
-    ps.rho[a] = (num_[a] + va * w0) / (den_[a] + va / ps.rho[a] * w0);
+    const double wa = scale.empty() ? w0 : w0 / (scale[a] * scale[a]);
+    ps.rho[a] = (num_[a] + va * wa) / (den_[a] + va / ps.rho[a] * wa);
   }
 }
 

@@ -20,6 +20,13 @@ NeighbourList::NeighbourList(double support, double skin) : support_(support), r
     throw std::invalid_argument("NeighbourList: support must be > 0 and skin >= 0");
 }
 
+void NeighbourList::scale_smoothing_with_porosity(double max_scale) {
+  if (!(max_scale >= 1.0)) throw std::invalid_argument("NeighbourList: the largest smoothing scale must be >= 1");
+  scaled_ = true;
+  max_scale_ = max_scale;
+  built_ = false;
+}
+
 int NeighbourList::column_of(double x) const {
   const int c = static_cast<int>(std::floor((x - x0_) / cell_x_));
   return std::clamp(c, 0, ncol_ - 1);
@@ -42,26 +49,32 @@ void NeighbourList::build(ParticleSet& ps, const Domain& domain) {
   }
   if (n == 0) xmin = xmax = zmin = zmax = 0.0;
   periodic_ = domain.periodic_x;
+  const double cell = radius_ * max_scale_;
   if (periodic_) {
-    ncol_ = static_cast<int>(std::floor(domain.period() / radius_));
+    ncol_ = static_cast<int>(std::floor(domain.period() / cell));
     if (ncol_ < 3)
       throw std::invalid_argument(
           fmt::format("periodic length {:.6g} m is shorter than three neighbour-search radii ({:.6g} m)",
-                      domain.period(), 3 * radius_));
+                      domain.period(), 3 * cell));
     x0_ = domain.x_min;
     cell_x_ = domain.period() / ncol_;
   } else {
     x0_ = xmin;
-    cell_x_ = radius_;
-    ncol_ = static_cast<int>(std::floor((xmax - xmin) / radius_)) + 1;
+    cell_x_ = cell;
+    ncol_ = static_cast<int>(std::floor((xmax - xmin) / cell)) + 1;
   }
   z0_ = zmin;
-  cell_z_ = radius_;
-  nrow_ = static_cast<int>(std::floor((zmax - zmin) / radius_)) + 1;
+  cell_z_ = cell;
+  nrow_ = static_cast<int>(std::floor((zmax - zmin) / cell)) + 1;
   if (static_cast<double>(ncol_) * nrow_ > 1e9)
     throw std::runtime_error("NeighbourList: particles spread over too many cells");
 
   sort_by_cell(ps, domain);
+  scale_.clear();
+  if (scaled_) {
+    scale_.resize(n);
+    for (std::size_t i = 0; i < n; ++i) scale_[i] = std::min(max_scale_, 1.0 / std::sqrt(ps.phi[i]));
+  }
   build_pairs(ps, domain);
   build_blocks();
   moved_ = 0.0;
@@ -141,7 +154,8 @@ void NeighbourList::build_pairs(const ParticleSet& ps, const Domain& domain) {
       if (!interacts(ps.kind[a], ps.kind[b])) return;
       const double dx = domain.wrap_dx(ps.x[a] - ps.x[b]);
       const double dz = ps.z[a] - ps.z[b];
-      if (dx * dx + dz * dz < r2max) emit(b);
+      const double sab = scaled_ ? 0.5 * (scale_[a] + scale_[b]) : 1.0;
+      if (dx * dx + dz * dz < r2max * sab * sab) emit(b);
     });
   };
 #pragma omp parallel for schedule(static)
@@ -164,7 +178,7 @@ void NeighbourList::build_pairs(const ParticleSet& ps, const Domain& domain) {
 std::size_t NeighbourList::bytes() const {
   return sizeof(std::uint32_t) * (cell_start_.capacity() + cell_of_.capacity() + offsets_.capacity() +
                                   partners_.capacity() + block_begin_.capacity() + order_.capacity()) +
-         sizeof(double) * scratch_.capacity();
+         sizeof(double) * (scratch_.capacity() + scale_.capacity());
 }
 
 }  // namespace gs

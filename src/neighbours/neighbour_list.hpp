@@ -25,6 +25,10 @@ class NeighbourList {
   // support: kernel support radius (2h); skin: extra search radius as a fraction of it.
   NeighbourList(double support, double skin);
 
+  // Porous media: from the next build on, each particle's smoothing length is h/sqrt(phi) (at most
+  // max_scale h), fixed at each build from the particle's porosity; a pair's is the mean of its two.
+  // Cells widen by max_scale; pairs are kept within radius() times their mean scale.
+  void scale_smoothing_with_porosity(double max_scale);
   // Rebuilds cells and pairs. Reorders the particle set (the indices change).
   void build(ParticleSet& ps, const Domain& domain);
   // Tells the list how far particles may have moved since the last call (an upper bound).
@@ -38,6 +42,8 @@ class NeighbourList {
   [[nodiscard]] bool built() const { return built_; }
 
   [[nodiscard]] double support() const { return support_; }
+  // Per particle (sorted order) h_a / h of the last build; empty when the smoothing length is uniform.
+  [[nodiscard]] const std::vector<double>& smoothing_scale() const { return scale_; }
   [[nodiscard]] double radius() const { return radius_; }
   [[nodiscard]] const std::vector<std::uint32_t>& offsets() const { return offsets_; }
   [[nodiscard]] const std::vector<std::uint32_t>& partners() const { return partners_; }
@@ -51,7 +57,8 @@ class NeighbourList {
   [[nodiscard]] std::size_t bytes() const;
 
   // Calls f(b) for every particle b whose cell lies within one cell of the point (x, z); the caller
-  // checks the distance (use Domain::wrap_dx). Valid for distances up to support().
+  // checks the distance (use Domain::wrap_dx). Valid for distances up to support() times the largest
+  // smoothing scale.
   template <class Fn>
   void for_each_candidate(double x, double z, const Domain& domain, Fn&& f) const;
 
@@ -65,6 +72,8 @@ class NeighbourList {
   void for_each_forward_candidate(std::uint32_t a, int col, int row, Fn&& f) const;
 
   double support_, radius_;
+  double max_scale_ = 1.0;  // largest h_a / h (scale_smoothing_with_porosity)
+  bool scaled_ = false;
   bool built_ = false;
   double moved_ = 0.0, last_step_ = 0.0;
   std::size_t builds_ = 0;
@@ -76,6 +85,7 @@ class NeighbourList {
   std::vector<std::uint32_t> offsets_, partners_, block_begin_;
   std::vector<std::uint32_t> order_;
   std::vector<double> scratch_;
+  std::vector<double> scale_;  // h_a / h per particle when scaled_
 };
 
 template <class Fn>

@@ -8,7 +8,6 @@
 #include <vector>
 
 #include "io/snapshot_writer.hpp"
-
 #include "sim/phase_times.hpp"
 #include "sim/state.hpp"
 
