@@ -4,7 +4,7 @@
 usage: compare_column.py RUN_DIR COLUMN_CSV [--from T0] [--bin DZ]
 
 Bins the fluid particles of every snapshot from T0 on (default: the last quarter of the run) into
-horizontal layers (default 5 mm) and averages over the window:
+horizontal layers (default: one particle spacing l0) and averages over the window:
   - the streamwise velocity u, compared with the column model's u(z): RMS over the depth of
     (u_SPH - u_column) / u_surface;
   - the resolved shear stress -rho <u~ w~>, with u~, w~ the deviations of the particles' velocities
@@ -34,9 +34,10 @@ from plot_run import read_csv  # noqa: E402
 from plot_snapshot import snapshots  # noqa: E402
 
 
-def channel_profiles(run, t0=None, bin_height=0.005):
+def channel_profiles(run, t0=None, bin_height=None):
     """Time-averaged layer profiles of a uniform-channel run (see the module's docstring)."""
     case = tomllib.loads((run / "resolved.toml").read_text())
+    bin_height = bin_height or case["numerics"]["particle_spacing"]
     snaps = snapshots(run)
     t_end = snaps[-1][0]
     t0 = t0 if t0 is not None else 0.75 * t_end
@@ -80,6 +81,7 @@ def channel_profiles(run, t0=None, bin_height=0.005):
         "z_t": case["bed"]["trough"],
         "rho_g_s0": rho * g * s0 / np.sqrt(1.0 + s0 * s0),
         "snapshots": len(used),
+        "bin": bin_height,
         "t0": t0,
         "has_modelled": "modelled_shear_stress" in h5py.File(used[0], "r"),
     }
@@ -114,7 +116,7 @@ def main():
     ap.add_argument("run", type=pathlib.Path)
     ap.add_argument("column", type=pathlib.Path)
     ap.add_argument("--from", dest="t0", type=float, default=None, help="start of the averaging window (s)")
-    ap.add_argument("--bin", type=float, default=0.005, help="layer height (m)")
+    ap.add_argument("--bin", type=float, default=None, help="layer height (m; default: the run's l0)")
     a = ap.parse_args()
     p = channel_profiles(a.run, a.t0, a.bin)
     col = read_csv(a.column)
@@ -127,7 +129,7 @@ def main():
     print(f"total shear stress in the free flow against rho g S0 (z_ws - z): largest deviation "
           f"{100 * c['stress_max']:.1f} %, RMS {100 * c['stress_rms']:.1f} % of rho g S0 (z_ws - z_c)")
     with open(a.run / "profiles.csv", "w") as f:
-        f.write(f"# {a.run}: {p['snapshots']} snapshots from t = {p['t0']:.3f} s, layers of {a.bin} m\n")
+        f.write(f"# {a.run}: {p['snapshots']} snapshots from t = {p['t0']:.3f} s, layers of {p['bin']} m\n")
         f.write("z [m],u [m/s],u_column [m/s],resolved_stress [Pa],modelled_stress [Pa],total_stress [Pa],"
                 "rho_g_S0_depth [Pa],particles_per_snapshot\n")
         for row in zip(p["z"], p["u"], c["u_col"], p["resolved"], p["modelled"], c["total"], c["expected"],

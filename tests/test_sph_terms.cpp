@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 #include <random>
 
 #include "equations/shepard.hpp"
@@ -156,6 +157,28 @@ TEST(PairTerms, ScaledSmoothingKeepsTheHydrostaticBalanceOfAPorousLattice) {
   };
   EXPECT_LT(run(true), 0.02);  // as on the clear-water lattice (HydrostaticPressureGradientBalancesGravity)
   EXPECT_GT(run(false), 0.1);  // four neighbours at h = 1.2 l0: far off
+}
+
+// The density diffusion of delta-SPH is delta h c0 times the Laplacian of the density: on a lattice at
+// rest with rho = rho0 (1 + A cos(k x)), d rho/dt = -delta h c0 k^2 rho0 A cos(k x).
+TEST(PairTerms, DensityDiffusionGivesDeltaHC0TimesTheLaplacian) {
+  const int nx = 40, nz = 12;
+  auto ps = lattice(nx, nz, 0.0, 0);
+  const double A = 1e-3, k = 2.0 * std::numbers::pi / (nx * l0), delta = 0.1, c0 = 20.0;
+  for (std::size_t i = 0; i < ps.size(); ++i) ps.rho[i] = rho0 * (1.0 + A * std::cos(k * ps.x[i]));
+  gs::NeighbourList nl(2 * h, 0.0);
+  const gs::Domain periodic{true, 0.0, nx * l0};
+  nl.build(ps, periodic);
+  const std::size_t n = ps.size();
+  std::vector<double> drho(n), ax(n), az(n);
+  gs::wcsph::Rates<> group{ps, drho.data(), ax.data(), az.data(), 0.0, 0.01 * h * h};
+  group.delta_h_c0 = delta * h * c0;
+  gs::for_each_pair(nl, ps, periodic, gs::CubicSpline(h), group);
+  const double amplitude = delta * h * c0 * k * k * rho0 * A;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (ps.z[i] < 4 * l0 || ps.z[i] > (nz - 4) * l0) continue;
+    EXPECT_NEAR(drho[i], -amplitude * std::cos(k * ps.x[i]), 0.03 * amplitude);
+  }
 }
 
 TEST(PairTerms, ContinuityGivesMinusRhoDivergence) {

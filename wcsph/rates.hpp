@@ -24,6 +24,10 @@ struct Rates {
   // The pressure the pair terms use: the particles' own, or that less a hydrostatic part which the
   // scheme applies as a body force (Parameters::hydrostatic_split_level).
   const double* pressure = ps.p.data();
+  // Density diffusion between fluid particles (sph_terms.hpp): delta h c0 (0: off) and the density
+  // it smooths, rho less its hydrostatic part under a hydrostatic split.
+  double delta_h_c0 = 0.0;
+  const double* diffused_density = ps.rho.data();
 
   struct Acc {
     Side A;
@@ -39,7 +43,12 @@ struct Rates {
     Side B = load_side(ps, pr.b);
     B.p = pressure[pr.b];
     const PairFactors f = pair_factors(acc.A, B, pr, eta2);
-    const ScalarShare c = continuity_term(acc.A, B, pr, f);
+    ScalarShare c = continuity_term(acc.A, B, pr, f);
+    if (delta_h_c0 > 0.0 && ps.kind[pr.a] == Kind::Fluid && ps.kind[pr.b] == Kind::Fluid) {
+      const ScalarShare d =
+          density_diffusion_term(acc.A, B, diffused_density[pr.a], diffused_density[pr.b], pr, f, delta_h_c0);
+      c = {c.a + d.a, c.b + d.b};
+    }
     VectorShare m = pressure_term<VerticalSkeletonForce>(acc.A, B, pr, f);
     const VectorShare v = laminar_viscous_term(acc.A, B, pr, f, mu);
     m = {m.xa + v.xa, m.za + v.za, m.xb + v.xb, m.zb + v.zb};

@@ -50,6 +50,10 @@ void WcsphScheme::sweep_pairs(SimState& state) {
   const double h = state.discretisation.h;
   Group rates{state.particles, drho_.data(), ax_.data(), az_.data(), state.fluid.mu(), 0.01 * h * h};
   if (params_.hydrostatic_split_level) rates.pressure = p_pair_.data();
+  if (params_.density_diffusion > 0.0) {
+    rates.delta_h_c0 = params_.density_diffusion * h * params_.c0;
+    if (params_.hydrostatic_split_level) rates.diffused_density = rho_diff_.data();
+  }
   if constexpr (Group::with_stress) {
     rates.tau = tau_.data();
     rates.grad = grad_.data();
@@ -96,8 +100,14 @@ void WcsphScheme::split_pressure(const SimState& state) {
   const std::size_t n = ps.size();
   const double level = *params_.hydrostatic_split_level, k = state.fluid.rho0 * std::abs(state.fluid.gz);
   p_pair_.resize(n);
+  rho_diff_.resize(n);
+  const double inv_c2 = 1.0 / (params_.c0 * params_.c0);
 #pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) p_pair_[i] = ps.p[i] - k * std::max(0.0, level - ps.z[i]);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double ph = k * std::max(0.0, level - ps.z[i]);
+    p_pair_[i] = ps.p[i] - ph;
+    rho_diff_[i] = ps.rho[i] - ph * inv_c2;  // Eq. (3) inverted for the hydrostatic part
+  }
 }
 
 void WcsphScheme::add_hydrostatic_force(const SimState& state) {
@@ -246,7 +256,7 @@ void WcsphScheme::snapshot_fields(const SimState& state, std::vector<io::ScalarF
 
 std::size_t WcsphScheme::bytes() const {
   std::size_t b = 0;
-  for (const auto* v : {&drho_, &ax_, &az_, &x0_, &z0_, &u0_, &w0_, &rho0_, &drag_, &p_pair_})
+  for (const auto* v : {&drho_, &ax_, &az_, &x0_, &z0_, &u0_, &w0_, &rho0_, &drag_, &p_pair_, &rho_diff_})
     b += v->capacity() * sizeof(double);
   return b;
 }

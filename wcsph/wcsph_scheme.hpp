@@ -23,6 +23,8 @@ struct Parameters {
   // The symmetric pressure term then no longer multiplies the depth's pressure into the lattice's
   // shear anisotropy (docs/model-choices.md). Off when not set.
   std::optional<double> hydrostatic_split_level;
+  // delta of the density diffusion term (delta-SPH, not in the paper); 0: off.
+  double density_diffusion = 0.0;
 };
 
 class WcsphScheme final : public PressureScheme {
@@ -69,6 +71,7 @@ class WcsphScheme final : public PressureScheme {
   std::vector<Stress> tau_, tau_scratch_;         // turbulent stress per particle (paper's sign), from the last sweep
   std::vector<VelocityGradient> grad_;            // velocity gradient summed by the last sweep
   std::vector<double> shear_out_;                 // snapshot copy of -tau_xz
+  std::vector<double> rho_diff_;                  // density the diffusion term smooths under a hydrostatic split
   std::vector<double> p_pair_;                    // pressure the pair terms see under a hydrostatic split
 };
 

@@ -184,6 +184,10 @@ void wcsph_section(config::Schema& s) {
          "when given, below this level the pressure term sees P less the hydrostatic increment, which acts as "
          "a body force instead (an exact split that cuts the lattice's pressure shear stress, "
          "docs/model-choices.md); when not given, off");
+  s.real("wcsph.density_diffusion", 0.0, "-",
+         "delta of the density diffusion term of delta-SPH (Molteni & Colagrossi 2009), typically 0.1; not in "
+         "the paper; with a hydrostatic split it smooths only the density's deviation from hydrostatic; 0: off",
+         Range{}.at_least(0));
   s.integer("wcsph.shepard_interval", 30, "-", "steps between Shepard density filters (0: never)", Range{}.at_least(0));
 }
 

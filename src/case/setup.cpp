@@ -141,6 +141,7 @@ std::unique_ptr<PressureScheme> make_scheme(const config::CaseFile& c, double re
         {c.locate("wcsph.sound_speed", "the case has no reference speed (no driving force): give the speed of sound")});
   p.shepard_interval = static_cast<int>(c.integer("wcsph.shepard_interval"));
   p.clamp_wall_density = c.boolean("wcsph.clamp_wall_density");
+  p.density_diffusion = c.real("wcsph.density_diffusion");
   if (c.given("wcsph.hydrostatic_split_level")) p.hydrostatic_split_level = c.real("wcsph.hydrostatic_split_level");
   return std::make_unique<wcsph::WcsphScheme>(p);
 }

@@ -40,6 +40,18 @@ inline ScalarShare continuity_term(const Side& A, const Side& B, const Pair& pr,
   return {B.m * s, A.m * s};
 }
 
+// Density diffusion of delta-SPH (Molteni & Colagrossi 2009; not in the paper): adds
+// delta h c0 lap(rho*) to Eq. (1), with the Laplacian 2 sum_b V_b (rho*_a - rho*_b) F r^2/(r^2 + eta^2)
+// and V_b = m_b / (rho_b phi_b). rho* is the density less its hydrostatic part where that is known
+// (Fourtakas et al. 2019), so that the diffusion does not act on the hydrostatic stratification.
+// dhc = delta h c0.
+inline ScalarShare density_diffusion_term(const Side& A, const Side& B, double rsa, double rsb, const Pair& pr,
+                                          const PairFactors& f, double dhc) {
+  const double va = A.m * B.rho * B.phi * f.inv_rho2 * f.inv_phi2, vb = B.m * A.rho * A.phi * f.inv_rho2 * f.inv_phi2;
+  const double k = 2.0 * dhc * (rsa - rsb) * pr.F * pr.r2 * f.inv_r2;
+  return {vb * k, -va * k};
+}
+
 // Eq. (2), first term: - sum_b m_b/phi_b (P_a + P_b)/(rho_a rho_b) grad_a W_ab.
 // (m_b / phi_b = m_b phi_a / (phi_a phi_b).)
 // The weight splits as 1/phi_b = (1/phi_a + 1/phi_b)/2 + (1/phi_b - 1/phi_a)/2. The first half conserves
