@@ -240,11 +240,20 @@ StepInfo WcsphScheme::advance(SimState& state) {
 }
 
 std::string WcsphScheme::summary() const {
-  return fmt::format("wcsph: c0 = {:.4g} m/s, Shepard filter every {} steps", params_.c0, params_.shepard_interval);
+  std::string s =
+      fmt::format("wcsph: c0 = {:.4g} m/s, Shepard filter every {} steps", params_.c0, params_.shepard_interval);
+  if (params_.hydrostatic_split_level)
+    s += fmt::format(", hydrostatic split below z = {:.4g} m", *params_.hydrostatic_split_level);
+  if (params_.density_diffusion > 0.0) s += fmt::format(", density diffusion delta = {:.3g}", params_.density_diffusion);
+  return s;
 }
 
 std::string WcsphScheme::summary_toml() const {
-  return fmt::format("sound_speed = {:.6g}\nshepard_interval = {}", params_.c0, params_.shepard_interval);
+  std::string s = fmt::format("sound_speed = {:.6g}\nshepard_interval = {}\ndensity_diffusion = {:.6g}", params_.c0,
+                              params_.shepard_interval, params_.density_diffusion);
+  if (params_.hydrostatic_split_level)
+    s += fmt::format("\nhydrostatic_split_level = {:.6g}", *params_.hydrostatic_split_level);
+  return s;
 }
 
 void WcsphScheme::snapshot_fields(const SimState& state, std::vector<io::ScalarField>& fields) {

@@ -188,8 +188,8 @@ CaseSetup set_up(const config::CaseFile& c) {
         if (ps.kind[i] == Kind::Fluid) ps.u[i] = interpolate_profile(p, ps.z[i]);
     }
     s.warnings.push_back(
-        "the SPH run of a uniform channel is not yet verified: at l0 = 10 mm its flow stays far slower than the "
-        "column model's (docs/verification.md); use `gravelsph column` for profiles");
+        "the SPH run of a uniform channel is not yet verified: at l0 = 10 mm its free flow stays about a third "
+        "slower than the column model's (docs/verification.md); use `gravelsph column` for profiles");
   }
   s.scheme = make_scheme(c, layout.reference_speed);
   s.end_time = c.real("numerics.end_time");
