@@ -147,6 +147,7 @@ def main():
     above = p["z"] > p["z_c"]
     ax[1].plot(c["expected"][above], p["z"][above], "k--", lw=0.8, label="rho g S0 (z_ws - z), free flow")
     ax[1].set_xlabel("shear stress [Pa]")
+    ax[1].set_xlim(-0.5, 1.6 * max(np.max(col["stress [Pa]"]), np.max(c["expected"][above])))  # bed bursts off scale
     for a_ in ax:
         for zz, name in ((p["z_t"], "z_t"), (p["z_c"], "z_c")):
             a_.axhline(zz, color="grey", lw=0.5, ls=":")

@@ -72,6 +72,7 @@ def main():
     ax[0].set_xlabel("u [m/s]")
     ax[0].set_ylabel("z [m]")
     ax[1].set_xlabel("shear stress [Pa]")
+    ax[1].set_xlim(-0.5, 1.6 * max(col["stress [Pa]"]))
     for a_ in ax:
         a_.axhline(p["z_t"], color="grey", lw=0.5, ls=":")
         a_.axhline(p["z_c"], color="grey", lw=0.5, ls=":")

@@ -35,13 +35,10 @@ struct Rates {
     VelocityGradient g;
   };
   Acc begin(std::uint32_t a) const {
-    Acc acc{load_side(ps, a), 0.0, 0.0, 0.0, {0.0, 0.0, 0.0, 0.0}};
-    acc.A.p = pressure[a];
-    return acc;
+    return {load_side(ps, pressure, a), 0.0, 0.0, 0.0, {0.0, 0.0, 0.0, 0.0}};
   }
   void interact(Acc& acc, const Pair& pr) {
-    Side B = load_side(ps, pr.b);
-    B.p = pressure[pr.b];
+    const Side B = load_side(ps, pressure, pr.b);
     const PairFactors f = pair_factors(acc.A, B, pr, eta2);
     ScalarShare c = continuity_term(acc.A, B, pr, f);
     if (delta_h_c0 > 0.0 && ps.kind[pr.a] == Kind::Fluid && ps.kind[pr.b] == Kind::Fluid) {

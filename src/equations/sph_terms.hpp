@@ -12,6 +12,10 @@ struct Side {
 inline Side load_side(const ParticleSet& ps, std::uint32_t i) {
   return {ps.u[i], ps.w[i], ps.rho[i], ps.p[i], ps.m[i], ps.phi[i]};
 }
+// The same with the pressure taken from another array (e.g. a hydrostatic split's).
+inline Side load_side(const ParticleSet& ps, const double* pressure, std::uint32_t i) {
+  return {ps.u[i], ps.w[i], ps.rho[i], pressure[i], ps.m[i], ps.phi[i]};
+}
 
 // The reciprocals a pair needs, from a single division.
 struct PairFactors {
