@@ -1,2 +1,5 @@
 add_executable(bench_dambreak bench_dambreak.cpp)
 target_link_libraries(bench_dambreak PRIVATE gravelsph_lib)
+add_executable(bench_channel bench_channel.cpp)
+target_link_libraries(bench_channel PRIVATE gravelsph_lib)
+target_compile_definitions(bench_channel PRIVATE GRAVELSPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

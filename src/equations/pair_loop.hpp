@@ -57,7 +57,7 @@ void for_each_pair(const NeighbourList& nl, const ParticleSet& ps, const Domain&
         if constexpr (Scaled) {
           const double sab = 0.5 * (scale[a] + scale[b]);
           if (r2 >= support2 * sab * sab) continue;
-          const Kernel k(kernel.h * sab);
+          const Kernel k(kernel.h * sab, kernel.inv_h / sab);
           const double r = std::sqrt(r2);
           Pair pr{a, b, dx, dz, r2, k.F(r), 0.0};
           if constexpr (Group::needs_W) pr.W = k.W(r);

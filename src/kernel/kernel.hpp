@@ -10,12 +10,15 @@ namespace gs {
 
 // Cubic spline of Monaghan & Lattanzio (1985), 2D normalisation 10/(7 pi h^2).
 struct CubicSpline {
+  static constexpr double norm = 10.0 / (7.0 * std::numbers::pi);
   double h, inv_h, sigma, sigma_h2;
-  explicit CubicSpline(double h_)
-      : h(h_), inv_h(1.0 / h_), sigma(10.0 / (7.0 * std::numbers::pi * h_ * h_)), sigma_h2(sigma / (h_ * h_)) {}
+  explicit CubicSpline(double h_) : CubicSpline(h_, 1.0 / h_) {}
+  // With 1/h known: no division (pair loops with a smoothing length per pair).
+  CubicSpline(double h_, double inv_h_)
+      : h(h_), inv_h(inv_h_), sigma(norm * inv_h_ * inv_h_), sigma_h2(sigma * inv_h_ * inv_h_) {}
   [[nodiscard]] double support() const { return 2.0 * h; }
   [[nodiscard]] double W(double r) const {
-    const double q = r / h;
+    const double q = r * inv_h;
     if (q < 1.0) return sigma * (1.0 - 1.5 * q * q + 0.75 * q * q * q);
     if (q < 2.0) {
       const double t = 2.0 - q;
@@ -36,12 +39,15 @@ struct CubicSpline {
 
 // Wendland C2 in 2D: W = 7/(4 pi h^2) (1 - q/2)^4 (2q + 1).
 struct WendlandC2 {
+  static constexpr double norm = 7.0 / (4.0 * std::numbers::pi);
   double h, inv_h, sigma, sigma_h2;
-  explicit WendlandC2(double h_)
-      : h(h_), inv_h(1.0 / h_), sigma(7.0 / (4.0 * std::numbers::pi * h_ * h_)), sigma_h2(sigma / (h_ * h_)) {}
+  explicit WendlandC2(double h_) : WendlandC2(h_, 1.0 / h_) {}
+  // With 1/h known: no division (pair loops with a smoothing length per pair).
+  WendlandC2(double h_, double inv_h_)
+      : h(h_), inv_h(inv_h_), sigma(norm * inv_h_ * inv_h_), sigma_h2(sigma * inv_h_ * inv_h_) {}
   [[nodiscard]] double support() const { return 2.0 * h; }
   [[nodiscard]] double W(double r) const {
-    const double q = r / h;
+    const double q = r * inv_h;
     if (q >= 2.0) return 0.0;
     const double t = 1.0 - 0.5 * q;
     const double t2 = t * t;
