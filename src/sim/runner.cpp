@@ -123,6 +123,10 @@ RunSummary Runner::run(double end_time, bool progress_on_terminal) {
   const auto t0 = std::chrono::steady_clock::now();
   double particle_steps = 0.0;
   sum.min_dt = std::numeric_limits<double>::max();
+  // A time step this far below the first one means particles collapsed onto each other: the run can
+  // only crawl on, so it stops as if it had diverged.
+  constexpr double collapse_fraction = 1e-3;
+  double first_dt = 0.0;
   const double eps = 1e-12 * std::max(1.0, end_time);
   while (state_.time < end_time - eps) {
     if (stop_requested) {
@@ -143,6 +147,15 @@ RunSummary Runner::run(double end_time, bool progress_on_terminal) {
           "the solution diverged at t = {:.6g} s (step {}): a particle's state is not finite; the state was written "
           "as the last snapshot",
           state_.time, state_.step));
+    }
+    if (first_dt == 0.0) first_dt = info.dt;
+    if (info.dt < collapse_fraction * first_dt) {
+      snapshot();
+      progress.finish();
+      throw std::runtime_error(fmt::format(
+          "the solution diverged at t = {:.6g} s (step {}): the time step fell to {:.3g} s, below {:g} of the first "
+          "step's {:.3g} s (largest density variation {:.3g} %); the state was written as the last snapshot",
+          state_.time, state_.step, info.dt, collapse_fraction, first_dt, 100.0 * info.max_density_variation));
     }
     if (state_.time >= next_record - eps) {
       record();

@@ -1,0 +1,64 @@
+// The run loop stops a run that diverges, with the reason, instead of crawling on.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+#include "sim/runner.hpp"
+
+namespace {
+
+// A scheme that moves time on by a step that shrinks by `factor` each step, and can report a
+// non-finite state at a given step.
+class ScriptedScheme final : public gs::PressureScheme {
+ public:
+  ScriptedScheme(double factor, long nonfinite_at) : factor_(factor), nonfinite_at_(nonfinite_at) {}
+  std::string_view name() const override { return "scripted"; }
+  void initialise(gs::SimState&) override {}
+  gs::StepInfo advance(gs::SimState& s) override {
+    gs::StepInfo info;
+    info.dt = dt_;
+    info.finite = static_cast<long>(s.step) != nonfinite_at_;
+    s.time += dt_;
+    ++s.step;
+    dt_ *= factor_;
+    return info;
+  }
+  std::string summary() const override { return ""; }
+  std::string summary_toml() const override { return ""; }
+  std::size_t bytes() const override { return 0; }
+
+ private:
+  double dt_ = 1e-3, factor_;
+  long nonfinite_at_;
+};
+
+std::string run_error(ScriptedScheme scheme) {
+  gs::ParticleSet ps;
+  ps.add(gs::Kind::Fluid, 0.0, 0.0, 1.0, 1000.0);
+  gs::SimState state(std::move(ps), gs::Domain{}, gs::FluidProperties{}, gs::Discretisation{0.01, 0.012}, 0.1);
+  gs::io::Log log;
+  gs::Runner runner(state, scheme, gs::OutputPlan{}, log);
+  try {
+    runner.run(1.0, false);
+  } catch (const std::runtime_error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST(Runner, StopsWhenTheTimeStepCollapses) {
+  const std::string e = run_error(ScriptedScheme(0.5, -1));  // dt halves every step: 1e-3 of it after 10 steps
+  EXPECT_NE(e.find("the time step fell"), std::string::npos) << e;
+}
+
+TEST(Runner, StopsWhenTheStateIsNotFinite) {
+  const std::string e = run_error(ScriptedScheme(1.0, 5));
+  EXPECT_NE(e.find("not finite"), std::string::npos) << e;
+}
+
+TEST(Runner, RunsToTheEndWithASteadyStep) { EXPECT_EQ(run_error(ScriptedScheme(1.0, -1)), ""); }
