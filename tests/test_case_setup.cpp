@@ -69,3 +69,27 @@ TEST(CaseSetup, BedSlopeTiltsGravity) {
   EXPECT_NEAR(f.gz, -9.81 / n, 1e-12);
   EXPECT_NEAR(std::hypot(f.gx - 0.5, f.gz), 9.81, 1e-12);
 }
+
+TEST(CaseSetup, HydrostaticSplitWithoutItsLevelIsAnError) {
+  const auto e = errors_of(dam_break, {"wcsph.hydrostatic_split=true"});
+  ASSERT_EQ(e.size(), 1u);
+  EXPECT_EQ(e[0].key, "wcsph.hydrostatic_split");
+  EXPECT_TRUE(errors_of(dam_break, {"wcsph.hydrostatic_split=true", "wcsph.hydrostatic_split_level=0.1"}).empty());
+}
+
+// Bed particles space out to l0/sqrt(phi0); with their smoothing length scaled to match, a fluid
+// particle by the wall reaches (1 + 1/sqrt(phi0)) h: 3.6 l0 at phi0 = 0.25, so four wall layers.
+TEST(CaseSetup, ScaledSmoothingInAPorousMediumAsksForTheWallLayersItReaches) {
+  const std::string box =
+      "[case]\nname = \"box\"\n"
+      "[geometry]\ntype = \"porous_box\"\nchannel_height = 0.2\nchannel_length = 0.1\n"
+      "[bed]\nporosity = 0.25\ngrain_size = 0.02\n"
+      "[fluid]\ngravity = 0.0\nbody_force = [0.026, 0.0]\n"
+      "[numerics]\nparticle_spacing = 0.005\nend_time = 0.1\n[output]\nsnapshot_interval = 0.05\n";
+  const auto e = errors_of(box);
+  ASSERT_EQ(e.size(), 1u);
+  EXPECT_EQ(e[0].key, "geometry.wall_layers");
+  EXPECT_NE(e[0].message.find("at least 4"), std::string::npos) << e[0].message;
+  EXPECT_TRUE(errors_of(box, {"geometry.wall_layers=4"}).empty());
+  EXPECT_TRUE(errors_of(box, {"numerics.smoothing_in_porous_media=\"fixed\""}).empty());
+}

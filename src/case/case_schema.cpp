@@ -180,10 +180,11 @@ void wcsph_section(config::Schema& s) {
   s.boolean("wcsph.clamp_wall_density", true,
             "keep wall particles at or above rho0, so that a wall never pulls fluid (as DualSPHysics does); "
             "inactive under water");
-  s.real("wcsph.hydrostatic_split_level", 0.0, "m",
-         "when given, below this level the pressure term sees P less the hydrostatic increment, which acts as "
-         "a body force instead (an exact split that cuts the lattice's pressure shear stress, "
-         "docs/model-choices.md); when not given, off");
+  s.boolean("wcsph.hydrostatic_split", false,
+            "below wcsph.hydrostatic_split_level the pressure term sees P less the hydrostatic increment, which "
+            "acts as a body force instead (an exact split that cuts the lattice's pressure shear stress; not in "
+            "the paper, docs/model-choices.md)");
+  s.real("wcsph.hydrostatic_split_level", 0.0, "m", "level z_s of the hydrostatic split (needed when it is on)");
   s.real("wcsph.density_diffusion", 0.0, "-",
          "delta of the density diffusion term of delta-SPH (Molteni & Colagrossi 2009), typically 0.1; not in "
          "the paper; with a hydrostatic split it smooths only the density's deviation from hydrostatic; 0: off",

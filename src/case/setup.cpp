@@ -69,6 +69,9 @@ void check_consistency(const config::CaseFile& c) {
                                                "(nearest: {:.6g} m or {:.6g} m)",
                                                c.real(key), l0, std::max(1.0, n) * l0, (n + 1) * l0)));
   }
+  if (c.boolean("wcsph.hydrostatic_split") && !c.given("wcsph.hydrostatic_split_level"))
+    errors.push_back(
+        c.locate("wcsph.hydrostatic_split", "is on: give wcsph.hydrostatic_split_level, the level z_s in m"));
   const auto layers = c.integer("geometry.wall_layers");
   // A wall particle and a fluid particle of smoothing length h_f reach each other within h + h_f.
   const double support = h * (1.0 + largest_smoothing_scale(c));
@@ -142,7 +145,7 @@ std::unique_ptr<PressureScheme> make_scheme(const config::CaseFile& c, double re
   p.shepard_interval = static_cast<int>(c.integer("wcsph.shepard_interval"));
   p.clamp_wall_density = c.boolean("wcsph.clamp_wall_density");
   p.density_diffusion = c.real("wcsph.density_diffusion");
-  if (c.given("wcsph.hydrostatic_split_level")) p.hydrostatic_split_level = c.real("wcsph.hydrostatic_split_level");
+  if (c.boolean("wcsph.hydrostatic_split")) p.hydrostatic_split_level = c.real("wcsph.hydrostatic_split_level");
   return std::make_unique<wcsph::WcsphScheme>(p);
 }
 
