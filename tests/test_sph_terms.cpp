@@ -9,6 +9,7 @@
 #include "equations/sph_terms.hpp"
 #include "sim/state.hpp"
 #include "wcsph/equation_of_state.hpp"
+#include "wcsph/hydrostatic_split.hpp"
 #include "wcsph/rates.hpp"
 
 namespace {
@@ -179,6 +180,40 @@ TEST(PairTerms, DensityDiffusionGivesDeltaHC0TimesTheLaplacian) {
     if (ps.z[i] < 4 * l0 || ps.z[i] > (nz - 4) * l0) continue;
     EXPECT_NEAR(drho[i], -amplitude * std::cos(k * ps.x[i]), 0.03 * amplitude);
   }
+}
+
+// The hydrostatic split replaces p_h in the pair terms by its gradient as a body force. On a hydrostatic
+// lattice the vertical rates must then balance gravity everywhere, across the split's ramp too (a kink
+// at the level would leave a force dipole of about 0.3 g).
+TEST(PairTerms, HydrostaticSplitKeepsTheVerticalRatesAcrossItsLevel) {
+  const int nx = 20, nz = 40;
+  auto ps = lattice(nx, nz, 0.0, 0);
+  const double g = 9.81, H = nz * l0;
+  for (std::size_t i = 0; i < ps.size(); ++i) ps.p[i] = rho0 * g * (H - ps.z[i]);
+  const gs::wcsph::HydrostaticSplit split{0.5 * H, gs::wcsph::HydrostaticSplit::ramp_width(h), rho0 * g};
+  gs::NeighbourList nl(2 * h, 0.0);
+  const gs::Domain periodic{true, 0.0, nx * l0};
+  nl.build(ps, periodic);  // reorders the particles
+  std::vector<double> p_pair(ps.size());
+  for (std::size_t i = 0; i < ps.size(); ++i) p_pair[i] = ps.p[i] - split.pressure(ps.z[i]);
+  std::vector<double> drho(ps.size()), ax(ps.size()), az(ps.size()), az_split(ps.size());
+  gs::wcsph::Rates<> whole{ps, drho.data(), ax.data(), az.data(), 0.0, 0.01 * h * h};
+  gs::for_each_pair(nl, ps, periodic, gs::CubicSpline(h), whole);
+  gs::wcsph::Rates<> parted{ps, drho.data(), ax.data(), az_split.data(), 0.0, 0.01 * h * h};
+  parted.pressure = p_pair.data();
+  gs::for_each_pair(nl, ps, periodic, gs::CubicSpline(h), parted);
+  int near_level = 0;
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    if (ps.z[i] < 4 * l0 || ps.z[i] > (nz - 4) * l0) continue;
+    const double a = az_split[i] + split.lift(ps.z[i]) / ps.rho[i];
+    // Within 3 % of g across the ramp (its curvature meets the lattice error of the kernel sums), and
+    // no worse than the unsplit sums (0.9 % off here) away from it.
+    EXPECT_NEAR(a, g, 0.03 * g) << "z = " << ps.z[i];
+    if (std::abs(ps.z[i] - split.level + 0.5 * split.width) > split.width)
+      EXPECT_LE(std::abs(a - g), std::abs(az[i] - g) + 1e-9) << "z = " << ps.z[i];
+    near_level += std::abs(ps.z[i] - split.level) < l0;
+  }
+  EXPECT_GT(near_level, 0);
 }
 
 TEST(PairTerms, ContinuityGivesMinusRhoDivergence) {

@@ -25,7 +25,7 @@ struct Rates {
   // scheme applies as a body force (Parameters::hydrostatic_split_level).
   const double* pressure = ps.p.data();
   // Density diffusion between fluid particles (sph_terms.hpp): delta h c0 (0: off) and the density
-  // it smooths, rho less its hydrostatic part under a hydrostatic split.
+  // it smooths (the scheme passes rho less its hydrostatic part).
   double delta_h_c0 = 0.0;
   const double* diffused_density = ps.rho.data();
 
@@ -34,9 +34,7 @@ struct Rates {
     double drho, ax, az;
     VelocityGradient g;
   };
-  Acc begin(std::uint32_t a) const {
-    return {load_side(ps, pressure, a), 0.0, 0.0, 0.0, {0.0, 0.0, 0.0, 0.0}};
-  }
+  Acc begin(std::uint32_t a) const { return {load_side(ps, pressure, a), 0.0, 0.0, 0.0, {0.0, 0.0, 0.0, 0.0}}; }
   void interact(Acc& acc, const Pair& pr) {
     const Side B = load_side(ps, pressure, pr.b);
     const PairFactors f = pair_factors(acc.A, B, pr, eta2);

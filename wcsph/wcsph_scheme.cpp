@@ -52,7 +52,7 @@ void WcsphScheme::sweep_pairs(SimState& state) {
   if (params_.hydrostatic_split_level) rates.pressure = p_pair_.data();
   if (params_.density_diffusion > 0.0) {
     rates.delta_h_c0 = params_.density_diffusion * h * params_.c0;
-    if (params_.hydrostatic_split_level) rates.diffused_density = rho_diff_.data();
+    rates.diffused_density = rho_diff_.data();
   }
   if constexpr (Group::with_stress) {
     rates.tau = tau_.data();
@@ -71,7 +71,7 @@ void WcsphScheme::sweep_rates(SimState& state) {
     for (std::size_t i = 0; i < n; ++i) preset_rates(state, i);
   }
   const bool vertical = state.porous && state.porous->vertical_skeleton_force();
-  if (params_.hydrostatic_split_level) split_pressure(state);
+  prepare_pair_fields(state);
   if (!state.turbulence) {
     if (vertical)
       sweep_pairs<Rates<false, true>>(state);
@@ -95,28 +95,37 @@ void WcsphScheme::sweep_rates(SimState& state) {
   rates_preset_ = false;
 }
 
-void WcsphScheme::split_pressure(const SimState& state) {
+HydrostaticSplit WcsphScheme::split(const SimState& state) const {
+  return {*params_.hydrostatic_split_level, HydrostaticSplit::ramp_width(state.discretisation.h),
+          state.fluid.rho0 * std::abs(state.fluid.gz)};
+}
+
+void WcsphScheme::prepare_pair_fields(const SimState& state) {
   const auto& ps = state.particles;
   const std::size_t n = ps.size();
-  const double level = *params_.hydrostatic_split_level, k = state.fluid.rho0 * std::abs(state.fluid.gz);
-  p_pair_.resize(n);
-  rho_diff_.resize(n);
-  const double inv_c2 = 1.0 / (params_.c0 * params_.c0);
+  if (params_.hydrostatic_split_level) {
+    const HydrostaticSplit hs = split(state);
+    p_pair_.resize(n);
 #pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    const double ph = k * std::max(0.0, level - ps.z[i]);
-    p_pair_[i] = ps.p[i] - ph;
-    rho_diff_[i] = ps.rho[i] - ph * inv_c2;  // Eq. (3) inverted for the hydrostatic part
+    for (std::size_t i = 0; i < n; ++i) p_pair_[i] = ps.p[i] - hs.pressure(ps.z[i]);
+  }
+  if (params_.density_diffusion > 0.0) {
+    // rho less the linear hydrostatic density rho0 + rho0 |g_z| (z_ref - z) / c0^2; z_ref drops out of
+    // the differences, and a linear profile has no Laplacian to diffuse.
+    const double slope = state.fluid.rho0 * std::abs(state.fluid.gz) / (params_.c0 * params_.c0);
+    rho_diff_.resize(n);
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) rho_diff_[i] = ps.rho[i] + slope * ps.z[i];
   }
 }
 
 void WcsphScheme::add_hydrostatic_force(const SimState& state) {
   const auto& ps = state.particles;
   const std::size_t n = ps.size();
-  const double level = *params_.hydrostatic_split_level, k = state.fluid.rho0 * std::abs(state.fluid.gz);
+  const HydrostaticSplit hs = split(state);
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i)
-    if (ps.kind[i] == Kind::Fluid && ps.z[i] < level) az_[i] += k / ps.rho[i];
+    if (ps.kind[i] == Kind::Fluid) az_[i] += hs.lift(ps.z[i]) / ps.rho[i];
 }
 
 void WcsphScheme::permute_stress(const std::vector<std::uint32_t>& order) {
@@ -244,7 +253,8 @@ std::string WcsphScheme::summary() const {
       fmt::format("wcsph: c0 = {:.4g} m/s, Shepard filter every {} steps", params_.c0, params_.shepard_interval);
   if (params_.hydrostatic_split_level)
     s += fmt::format(", hydrostatic split below z = {:.4g} m", *params_.hydrostatic_split_level);
-  if (params_.density_diffusion > 0.0) s += fmt::format(", density diffusion delta = {:.3g}", params_.density_diffusion);
+  if (params_.density_diffusion > 0.0)
+    s += fmt::format(", density diffusion delta = {:.3g}", params_.density_diffusion);
   return s;
 }
 

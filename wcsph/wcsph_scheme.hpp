@@ -9,6 +9,7 @@
 #include "equations/shepard.hpp"
 #include "sim/pressure_scheme.hpp"
 #include "wcsph/equation_of_state.hpp"
+#include "wcsph/hydrostatic_split.hpp"
 
 namespace gs::wcsph {
 
@@ -18,10 +19,10 @@ struct Parameters {
   // Wall particles never drop below rho0, so a dry or draining wall cannot pull fluid onto it.
   // Inactive under water (the paper's flume bottom); needed where walls emerge (dam break).
   bool clamp_wall_density = true;
-  // Hydrostatic split: below this level the pair terms see P - rho0 |g_z| (level - z) and the
-  // hydrostatic part acts as the body force rho0 |g_z| / rho upward, which is the same gradient exactly.
-  // The symmetric pressure term then no longer multiplies the depth's pressure into the lattice's
-  // shear anisotropy (docs/model-choices.md). Off when not set.
+  // Hydrostatic split: below this level the pair terms see P - p_h(z) and the hydrostatic part p_h
+  // acts as a body force (hydrostatic_split.hpp). The symmetric pressure term then no longer
+  // multiplies the depth's pressure into the lattice's shear anisotropy (docs/model-choices.md).
+  // Off when not set.
   std::optional<double> hydrostatic_split_level;
   // delta of the density diffusion term (delta-SPH, not in the paper); 0: off.
   double density_diffusion = 0.0;
@@ -52,9 +53,11 @@ class WcsphScheme final : public PressureScheme {
   void sweep_rates(SimState& state);
   template <class Group>
   void sweep_pairs(SimState& state);
-  // Parameters::hydrostatic_split_level: the pair pressure before a sweep, the body force after it.
-  void split_pressure(const SimState& state);
+  // Before a sweep: the split's pair pressure and the density the diffusion smooths, as configured.
+  void prepare_pair_fields(const SimState& state);
+  // After a sweep: the split's hydrostatic part as a body force.
   void add_hydrostatic_force(const SimState& state);
+  [[nodiscard]] HydrostaticSplit split(const SimState& state) const;
   void resize(std::size_t n);
   // Carries the turbulent stress along when the neighbour list reorders the particles.
   void permute_stress(const std::vector<std::uint32_t>& order);
@@ -71,7 +74,7 @@ class WcsphScheme final : public PressureScheme {
   std::vector<Stress> tau_, tau_scratch_;         // turbulent stress per particle (paper's sign), from the last sweep
   std::vector<VelocityGradient> grad_;            // velocity gradient summed by the last sweep
   std::vector<double> shear_out_;                 // snapshot copy of -tau_xz
-  std::vector<double> rho_diff_;                  // density the diffusion term smooths under a hydrostatic split
+  std::vector<double> rho_diff_;                  // density the diffusion term smooths, less its hydrostatic part
   std::vector<double> p_pair_;                    // pressure the pair terms see under a hydrostatic split
 };
 

@@ -46,8 +46,8 @@ inline ScalarShare continuity_term(const Side& A, const Side& B, const Pair& pr,
 
 // Density diffusion of delta-SPH (Molteni & Colagrossi 2009; not in the paper): adds
 // delta h c0 lap(rho*) to Eq. (1), with the Laplacian 2 sum_b V_b (rho*_a - rho*_b) F r^2/(r^2 + eta^2)
-// and V_b = m_b / (rho_b phi_b). rho* is the density less its hydrostatic part where that is known
-// (Fourtakas et al. 2019), so that the diffusion does not act on the hydrostatic stratification.
+// and V_b = m_b / (rho_b phi_b). rho* is the density less a linear hydrostatic profile (after
+// Fourtakas et al. 2019), so that the diffusion does not act on the hydrostatic stratification.
 // dhc = delta h c0.
 inline ScalarShare density_diffusion_term(const Side& A, const Side& B, double rsa, double rsb, const Pair& pr,
                                           const PairFactors& f, double dhc) {
