@@ -209,8 +209,9 @@ TEST(PairTerms, HydrostaticSplitKeepsTheVerticalRatesAcrossItsLevel) {
     // Within 3 % of g across the ramp (its curvature meets the lattice error of the kernel sums), and
     // no worse than the unsplit sums (0.9 % off here) away from it.
     EXPECT_NEAR(a, g, 0.03 * g) << "z = " << ps.z[i];
-    if (std::abs(ps.z[i] - split.level + 0.5 * split.width) > split.width)
+    if (std::abs(ps.z[i] - split.level + 0.5 * split.width) > split.width) {
       EXPECT_LE(std::abs(a - g), std::abs(az[i] - g) + 1e-9) << "z = " << ps.z[i];
+    }
     near_level += std::abs(ps.z[i] - split.level) < l0;
   }
   EXPECT_GT(near_level, 0);
