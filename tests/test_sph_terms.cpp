@@ -2,8 +2,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 #include <numbers>
 #include <random>
+#include <type_traits>
 
 #include "equations/shepard.hpp"
 #include "equations/sph_terms.hpp"
@@ -30,14 +32,22 @@ gs::ParticleSet lattice(int nx, int nz, double jitter, unsigned seed) {
 struct RatesResult {
   std::vector<double> drho, ax, az;
 };
+// One sweep of a rates group over a built list; `configure` sets the group's options before it runs.
+template <class Group = gs::wcsph::Rates<>>
+RatesResult sweep(const gs::NeighbourList& nl, const gs::ParticleSet& ps, const gs::Domain& d, double mu = 0.0,
+                  const std::type_identity_t<std::function<void(Group&)>>& configure = {}) {
+  const std::size_t n = ps.size();
+  RatesResult r{std::vector<double>(n), std::vector<double>(n), std::vector<double>(n)};
+  Group group{ps, r.drho.data(), r.ax.data(), r.az.data(), mu, 0.01 * h * h};
+  if (configure) configure(group);
+  gs::for_each_pair(nl, ps, d, gs::CubicSpline(h), group);
+  return r;
+}
+
 RatesResult rates(gs::ParticleSet& ps, double mu) {
   gs::NeighbourList nl(2 * h, 0.0);
   nl.build(ps, gs::Domain{});
-  const std::size_t n = ps.size();
-  RatesResult r{std::vector<double>(n), std::vector<double>(n), std::vector<double>(n)};
-  gs::wcsph::Rates<> group{ps, r.drho.data(), r.ax.data(), r.az.data(), mu, 0.01 * h * h};
-  gs::for_each_pair(nl, ps, gs::Domain{}, gs::CubicSpline(h), group);
-  return r;
+  return sweep(nl, ps, gs::Domain{}, mu);
 }
 
 bool interior(const gs::ParticleSet& ps, std::size_t i, int nx, int nz) {
@@ -99,18 +109,14 @@ TEST(PairTerms, VerticalSkeletonForceConservesStreamwiseMomentumAndKeepsVertical
   }
   gs::NeighbourList nl(2 * h, 0.0);
   nl.build(ps, gs::Domain{});
-  const std::size_t n = ps.size();
-  std::vector<double> drho(n), ax_eq2(n), az_eq2(n), ax_v(n), az_v(n);
-  gs::wcsph::Rates<false, false> eq2{ps, drho.data(), ax_eq2.data(), az_eq2.data(), 0.0, 0.01 * h * h};
-  gs::for_each_pair(nl, ps, gs::Domain{}, gs::CubicSpline(h), eq2);
-  gs::wcsph::Rates<false, true> vertical{ps, drho.data(), ax_v.data(), az_v.data(), 0.0, 0.01 * h * h};
-  gs::for_each_pair(nl, ps, gs::Domain{}, gs::CubicSpline(h), vertical);
+  const auto eq2 = sweep<gs::wcsph::Rates<false, false>>(nl, ps, gs::Domain{});
+  const auto vertical = sweep<gs::wcsph::Rates<false, true>>(nl, ps, gs::Domain{});
   double fx_eq2 = 0.0, fx_v = 0.0, scale = 0.0;
-  for (std::size_t i = 0; i < n; ++i) {
-    fx_eq2 += ps.m[i] * ax_eq2[i];
-    fx_v += ps.m[i] * ax_v[i];
-    scale += ps.m[i] * std::abs(ax_eq2[i]);
-    EXPECT_NEAR(az_v[i], az_eq2[i], 1e-9 * std::abs(az_eq2[i]));
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    fx_eq2 += ps.m[i] * eq2.ax[i];
+    fx_v += ps.m[i] * vertical.ax[i];
+    scale += ps.m[i] * std::abs(eq2.ax[i]);
+    EXPECT_NEAR(vertical.az[i], eq2.az[i], 1e-9 * std::abs(eq2.az[i]));
   }
   EXPECT_GT(std::abs(fx_eq2), 1e-3 * scale);  // Eq. (2) as printed does not conserve it here
   EXPECT_LT(std::abs(fx_v), 1e-12 * scale);
@@ -145,9 +151,7 @@ TEST(PairTerms, ScaledSmoothingKeepsTheHydrostaticBalanceOfAPorousLattice) {
     if (scaled) nl.scale_smoothing_with_porosity(1.0 / std::sqrt(phi));
     gs::ParticleSet copy = ps;
     nl.build(copy, gs::Domain{});
-    std::vector<double> drho(copy.size()), ax(copy.size()), az(copy.size());
-    gs::wcsph::Rates<> group{copy, drho.data(), ax.data(), az.data(), 0.0, 0.01 * h * h};
-    gs::for_each_pair(nl, copy, gs::Domain{}, gs::CubicSpline(h), group);
+    const auto az = sweep(nl, copy, gs::Domain{}).az;
     double worst = 0.0;
     for (std::size_t i = 0; i < copy.size(); ++i) {
       const double x = copy.x[i], z = copy.z[i];
@@ -170,13 +174,10 @@ TEST(PairTerms, DensityDiffusionGivesDeltaHC0TimesTheLaplacian) {
   gs::NeighbourList nl(2 * h, 0.0);
   const gs::Domain periodic{true, 0.0, nx * l0};
   nl.build(ps, periodic);
-  const std::size_t n = ps.size();
-  std::vector<double> drho(n), ax(n), az(n);
-  gs::wcsph::Rates<> group{ps, drho.data(), ax.data(), az.data(), 0.0, 0.01 * h * h};
-  group.delta_h_c0 = delta * h * c0;
-  gs::for_each_pair(nl, ps, periodic, gs::CubicSpline(h), group);
+  const auto drho =
+      sweep(nl, ps, periodic, 0.0, [&](gs::wcsph::Rates<>& group) { group.delta_h_c0 = delta * h * c0; }).drho;
   const double amplitude = delta * h * c0 * k * k * rho0 * A;
-  for (std::size_t i = 0; i < n; ++i) {
+  for (std::size_t i = 0; i < ps.size(); ++i) {
     if (ps.z[i] < 4 * l0 || ps.z[i] > (nz - 4) * l0) continue;
     EXPECT_NEAR(drho[i], -amplitude * std::cos(k * ps.x[i]), 0.03 * amplitude);
   }
@@ -196,12 +197,9 @@ TEST(PairTerms, HydrostaticSplitKeepsTheVerticalRatesAcrossItsLevel) {
   nl.build(ps, periodic);  // reorders the particles
   std::vector<double> p_pair(ps.size());
   for (std::size_t i = 0; i < ps.size(); ++i) p_pair[i] = ps.p[i] - split.pressure(ps.z[i]);
-  std::vector<double> drho(ps.size()), ax(ps.size()), az(ps.size()), az_split(ps.size());
-  gs::wcsph::Rates<> whole{ps, drho.data(), ax.data(), az.data(), 0.0, 0.01 * h * h};
-  gs::for_each_pair(nl, ps, periodic, gs::CubicSpline(h), whole);
-  gs::wcsph::Rates<> parted{ps, drho.data(), ax.data(), az_split.data(), 0.0, 0.01 * h * h};
-  parted.pressure = p_pair.data();
-  gs::for_each_pair(nl, ps, periodic, gs::CubicSpline(h), parted);
+  const auto az = sweep(nl, ps, periodic).az;
+  const auto az_split =
+      sweep(nl, ps, periodic, 0.0, [&](gs::wcsph::Rates<>& group) { group.pressure = p_pair.data(); }).az;
   int near_level = 0;
   for (std::size_t i = 0; i < ps.size(); ++i) {
     if (ps.z[i] < 4 * l0 || ps.z[i] > (nz - 4) * l0) continue;

@@ -171,15 +171,20 @@ TEST(WcsphRates, SameNumbersForAnyThreadCount) {
   EXPECT_EQ(one.az, two.az);
 }
 
+// The scheme's default parameters with the speed of sound c0.
+gs::wcsph::Parameters c0_of(double c0) {
+  gs::wcsph::Parameters p;
+  p.c0 = c0;
+  return p;
+}
+
 // A lone particle in free fall: the predictor-corrector is exact for constant acceleration.
 TEST(WcsphScheme, LoneParticleFallsExactly) {
   gs::ParticleSet ps;
   ps.add(gs::Kind::Fluid, 0.0, 0.0, 1.0, 1000.0);
   gs::FluidProperties fluid;
   gs::SimState s(std::move(ps), gs::Domain{}, fluid, gs::Discretisation{l0, h, gs::KernelType::CubicSpline}, 0.1);
-  gs::wcsph::Parameters params;
-  params.c0 = 10.0;
-  gs::wcsph::WcsphScheme scheme(params);
+  gs::wcsph::WcsphScheme scheme(c0_of(10.0));
   scheme.initialise(s);
   for (int i = 0; i < 200; ++i) scheme.advance(s);
   const double t = s.time;
@@ -198,9 +203,7 @@ TEST(WcsphScheme, BodyForceFollowsParticlesThroughReordering) {
   ps.u.back() = 2.0;  // it crosses cell columns of walls, so sorting moves it in the arrays
   gs::FluidProperties fluid;
   gs::SimState s(std::move(ps), gs::Domain{}, fluid, gs::Discretisation{l0, h, gs::KernelType::CubicSpline}, 0.0);
-  gs::wcsph::Parameters params;
-  params.c0 = 10.0;
-  gs::wcsph::WcsphScheme scheme(params);
+  gs::wcsph::WcsphScheme scheme(c0_of(10.0));
   scheme.initialise(s);
   std::size_t moved = 0, last = s.particles.size() - 1;
   for (int i = 0; i < 300; ++i) {

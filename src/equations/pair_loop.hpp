@@ -54,20 +54,19 @@ void for_each_pair(const NeighbourList& nl, const ParticleSet& ps, const Domain&
         if constexpr (Periodic) dx = dx > half_period ? dx - period : (dx < -half_period ? dx + period : dx);
         const double dz = za - z[b];
         const double r2 = dx * dx + dz * dz;
-        if constexpr (Scaled) {
-          const double sab = 0.5 * (scale[a] + scale[b]);
-          if (r2 >= support2 * sab * sab) continue;
-          const Kernel k(kernel.h * sab, kernel.inv_h / sab);
+        auto interact = [&](const Kernel& k) {
           const double r = std::sqrt(r2);
           Pair pr{a, b, dx, dz, r2, k.F(r), 0.0};
           if constexpr (Group::needs_W) pr.W = k.W(r);
           group.interact(acc, pr);
+        };
+        if constexpr (Scaled) {
+          const double sab = 0.5 * (scale[a] + scale[b]);
+          if (r2 >= support2 * sab * sab) continue;  // pairs within the skin only
+          interact(Kernel(kernel.h * sab, kernel.inv_h / sab));
         } else {
-          if (r2 >= support2) continue;  // pairs within the skin only
-          const double r = std::sqrt(r2);
-          Pair pr{a, b, dx, dz, r2, kernel.F(r), 0.0};
-          if constexpr (Group::needs_W) pr.W = kernel.W(r);
-          group.interact(acc, pr);
+          if (r2 >= support2) continue;
+          interact(kernel);
         }
       }
       group.finish(a, acc);
