@@ -27,3 +27,14 @@ foreach(src ${GRAVELSPH_VERIFICATION_TESTS})
     set_tests_properties(${suite} PROPERTIES LABELS verification TIMEOUT 900 ENVIRONMENT OMP_WAIT_POLICY=passive)
   endforeach()
 endforeach()
+
+# The PETSc solve on 1 and 2 MPI ranks gives the same pressure (runs under mpirun).
+add_executable(gravelsph_mpi_same_pressure mpi_same_pressure.cpp)
+target_link_libraries(gravelsph_mpi_same_pressure PRIVATE gravelsph_lib)
+if(MPIEXEC_EXECUTABLE)
+  add_test(NAME PetscSolve.SameOnOneAndTwoRanks
+           COMMAND ${MPIEXEC_EXECUTABLE} --allow-run-as-root --oversubscribe -np 2
+                   $<TARGET_FILE:gravelsph_mpi_same_pressure> 2)
+  set_tests_properties(PetscSolve.SameOnOneAndTwoRanks PROPERTIES LABELS unit TIMEOUT 120
+                       ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=passive")
+endif()

@@ -1,11 +1,9 @@
 #pragma once
 // The WCSPH equation group: continuity (Eq. 1) and the pair terms of momentum (Eq. 2) fused
 // into one pass over the pairs. With WithStress, the turbulent stress term of Eq. (2) is added from
-// a per-particle stress field, and the same sweep sums the velocity gradient
-//   grad u_a = sum_b V_b (u_b - u_a) (x) grad_a W_ab,  V_b = m_b / (rho_b phi_b),
+// a per-particle stress field, and the same sweep sums the velocity gradient (velocity_gradient.hpp)
 // from which the closure makes the stress of the next sweep; without it, both are compiled out.
-#include "closures/turbulence.hpp"
-#include "equations/sph_terms.hpp"
+#include "equations/velocity_gradient.hpp"
 
 namespace gs::wcsph {
 
@@ -50,18 +48,7 @@ struct Rates {
     if constexpr (WithStress) {
       const VectorShare t = stress_term(acc.A, B, tau[pr.a], tau[pr.b], pr, f);
       m = {m.xa + t.xa, m.za + t.za, m.xb + t.xb, m.zb + t.zb};
-      // V_b (u_b - u_a) grad_a W for a; V_a (u_a - u_b) grad_b W = V_a (u_b - u_a) grad_a W for b.
-      const double du = B.u - acc.A.u, dw = B.w - acc.A.w, gx = pr.F * pr.dx, gz = pr.F * pr.dz;
-      const double va = acc.A.m / (acc.A.rho * acc.A.phi), vb = B.m / (B.rho * B.phi);
-      acc.g.dudx += vb * du * gx;
-      acc.g.dudz += vb * du * gz;
-      acc.g.dwdx += vb * dw * gx;
-      acc.g.dwdz += vb * dw * gz;
-      VelocityGradient& gb = grad[pr.b];
-      gb.dudx += va * du * gx;
-      gb.dudz += va * du * gz;
-      gb.dwdx += va * dw * gx;
-      gb.dwdz += va * dw * gz;
+      add_velocity_gradient(acc.A, B, pr, acc.g, grad[pr.b]);
     }
     acc.drho += c.a;
     acc.ax += m.xa;
@@ -75,11 +62,7 @@ struct Rates {
     ax[a] += acc.ax;
     az[a] += acc.az;
     if constexpr (WithStress) {
-      VelocityGradient& ga = grad[a];
-      ga.dudx += acc.g.dudx;
-      ga.dudz += acc.g.dudz;
-      ga.dwdx += acc.g.dwdx;
-      ga.dwdz += acc.g.dwdz;
+      add_to(grad[a], acc.g);
     }
   }
 };

@@ -55,8 +55,8 @@ void WcsphScheme::sweep_pairs(SimState& state) {
     rates.diffused_density = rho_diff_.data();
   }
   if constexpr (Group::with_stress) {
-    rates.tau = tau_.data();
-    rates.grad = grad_.data();
+    rates.tau = stress_.stress();
+    rates.grad = stress_.gradient();
   }
   with_kernel(state.discretisation.kernel, h, [&](const auto& kernel) {
     for_each_pair(state.neighbours, state.particles, state.domain, kernel, rates);
@@ -79,17 +79,12 @@ void WcsphScheme::sweep_rates(SimState& state) {
       sweep_pairs<Rates<false, false>>(state);
   } else {
     // The stress of this sweep comes from the gradient of the previous one (half a step earlier).
-    const std::size_t n = ps.size();
-    grad_.assign(n, VelocityGradient{0.0, 0.0, 0.0, 0.0});
-    tau_.resize(n, Stress{0.0, 0.0, 0.0});
+    stress_.begin_sweep(ps.size());
     if (vertical)
       sweep_pairs<Rates<true, true>>(state);
     else
       sweep_pairs<Rates<true, false>>(state);
-    const TurbulenceClosure& closure = *state.turbulence;
-#pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i)
-      tau_[i] = ps.kind[i] == Kind::Fluid ? closure.stress(ps.rho[i], grad_[i], ps.z[i]) : Stress{0.0, 0.0, 0.0};
+    stress_.finish_sweep(state);
   }
   if (params_.hydrostatic_split_level) add_hydrostatic_force(state);
   rates_preset_ = false;
@@ -128,30 +123,6 @@ void WcsphScheme::add_hydrostatic_force(const SimState& state) {
     if (ps.kind[i] == Kind::Fluid) az_[i] += hs.lift(ps.z[i]) / ps.rho[i];
 }
 
-void WcsphScheme::permute_stress(const std::vector<std::uint32_t>& order) {
-  std::vector<Stress>& scratch = tau_scratch_;
-  scratch.resize(order.size());
-  for (std::size_t i = 0; i < order.size(); ++i) scratch[i] = order[i] < tau_.size() ? tau_[order[i]] : Stress{};
-  tau_.swap(scratch);
-}
-
-void WcsphScheme::update_porosity_and_drag(SimState& state) {
-  auto& ps = state.particles;
-  const PorousMedium& medium = *state.porous;
-  const std::size_t n = ps.size();
-  drag_.resize(n);
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    if (ps.kind[i] != Kind::Fluid) {
-      drag_[i] = 0.0;
-      continue;
-    }
-    ps.phi[i] = medium.porosity(ps.z[i]);
-    const auto k = medium.drag(ps.z[i], ps.phi[i]);
-    drag_[i] = k.kv + k.kd * std::hypot(ps.u[i], ps.w[i]);
-  }
-}
-
 StepInfo WcsphScheme::advance(SimState& state) {
   auto& ps = state.particles;
   auto& nl = state.neighbours;
@@ -159,12 +130,12 @@ StepInfo WcsphScheme::advance(SimState& state) {
   if (nl.needs_rebuild()) {
     nl.build(ps, state.domain);
     rates_preset_ = false;  // the particles were reordered
-    if (!tau_.empty()) permute_stress(nl.last_order());
+    stress_.permute(nl.last_order());
   }
   const std::size_t n = ps.size();
   resize(n);
   const bool porous = state.porous.has_value();
-  if (porous) update_porosity_and_drag(state);
+  if (porous) update_porosity_and_drag(state, drag_);
   times_.mark(Phase::Neighbours);
   if (params_.shepard_interval > 0 && state.step > 0 && state.step % params_.shepard_interval == 0) {
     with_kernel(state.discretisation.kernel, state.discretisation.h,
@@ -267,17 +238,14 @@ std::string WcsphScheme::summary_toml() const {
 }
 
 void WcsphScheme::snapshot_fields(const SimState& state, std::vector<io::ScalarField>& fields) {
-  if (!state.turbulence) return;
-  shear_out_.assign(state.particles.size(), 0.0);
-  for (std::size_t i = 0; i < std::min(tau_.size(), shear_out_.size()); ++i) shear_out_[i] = -tau_[i].xz;
-  fields.push_back({"modelled_shear_stress", "Pa", shear_out_});
+  if (state.turbulence) stress_.add_snapshot_field(state.particles.size(), fields);
 }
 
 std::size_t WcsphScheme::bytes() const {
   std::size_t b = 0;
   for (const auto* v : {&drho_, &ax_, &az_, &x0_, &z0_, &u0_, &w0_, &rho0_, &drag_, &p_pair_, &rho_diff_})
     b += v->capacity() * sizeof(double);
-  return b;
+  return b + stress_.bytes();
 }
 
 }  // namespace gs::wcsph

@@ -8,6 +8,7 @@
 
 #include "equations/shepard.hpp"
 #include "sim/pressure_scheme.hpp"
+#include "sim/turbulent_stress.hpp"
 #include "wcsph/equation_of_state.hpp"
 #include "wcsph/hydrostatic_split.hpp"
 
@@ -59,10 +60,6 @@ class WcsphScheme final : public PressureScheme {
   void add_hydrostatic_force(const SimState& state);
   [[nodiscard]] HydrostaticSplit split(const SimState& state) const;
   void resize(std::size_t n);
-  // Carries the turbulent stress along when the neighbour list reorders the particles.
-  void permute_stress(const std::vector<std::uint32_t>& order);
-  // Porosity of every fluid particle from its elevation, and its drag rate K_v + K_d |u^n| (Eq. 6).
-  void update_porosity_and_drag(SimState& state);
 
   Parameters params_;
   EquationOfState eos_{0.0, 0.0};
@@ -71,9 +68,7 @@ class WcsphScheme final : public PressureScheme {
   std::vector<double> x0_, z0_, u0_, w0_, rho0_;  // state at the start of the step
   bool rates_preset_ = false;                     // drho_, ax_, az_ hold the body force, ready for a sweep
   std::vector<double> drag_;                      // K_v + K_d |u^n| per particle, 1/s (porous media only)
-  std::vector<Stress> tau_, tau_scratch_;         // turbulent stress per particle (paper's sign), from the last sweep
-  std::vector<VelocityGradient> grad_;            // velocity gradient summed by the last sweep
-  std::vector<double> shear_out_;                 // snapshot copy of -tau_xz
+  TurbulentStressField stress_;                   // with a turbulence closure
   std::vector<double> rho_diff_;                  // density the diffusion term smooths, less its hydrostatic part
   std::vector<double> p_pair_;                    // pressure the pair terms see under a hydrostatic split
 };

@@ -143,7 +143,8 @@ void numerics_section(config::Schema& s) {
                 "Discretisation and time stepping (paper Section 5: l0 = 5 mm, h = 1.2 l0, cubic spline, CFL 0.125). "
                 "The time step is dt = min(cfl h / (c0 + |u|max), viscous_number h^2 / nu, force_number "
                 "sqrt(h / |a|max), max_time_step).");
-  s.string("numerics.scheme", "wcsph", {"wcsph"}, "pressure scheme");
+  s.string("numerics.scheme", "wcsph", {"wcsph", "isph"},
+           "pressure scheme: wcsph, the paper's weakly compressible one, or isph, the projection on a mesh");
   s.real("numerics.particle_spacing", std::nullopt, "m", "clear-water particle spacing l0", Range{}.above(0));
   s.real("numerics.smoothing_ratio", 1.2, "-", "smoothing length over particle spacing, h / l0",
          Range{}.at_least(1.0).at_most(3.0));
@@ -192,6 +193,25 @@ void wcsph_section(config::Schema& s) {
   s.integer("wcsph.shepard_interval", 30, "-", "steps between Shepard density filters (0: never)", Range{}.at_least(0));
 }
 
+void isph_section(config::Schema& s) {
+  s.section_doc("isph",
+                "The incompressible scheme (not in the paper): a projection (Shao & Lo 2003) whose pressure Poisson "
+                "equation div(phi / (rho (1 + dt K)) grad p) = div(phi u*) / dt is solved on a background mesh with "
+                "a ghost-fluid free surface (docs/model-choices.md, \"Incompressible scheme\"). The time step has no "
+                "speed of sound: numerics.cfl applies to the flow speed.");
+  s.string("isph.linear_solver", "cholmod", {"cholmod", "petsc"},
+           "cholmod: SuiteSparse's sparse Cholesky (direct); petsc: PETSc KSP on a DMDA, also under mpirun");
+  s.string("isph.petsc_options", "", {},
+           "PETSc options database entries for the solve (default -ksp_type cg -pc_type gamg -ksp_rtol 1e-10), "
+           "e.g. \"-pc_type hypre -ksp_rtol 1e-8\"");
+  s.real("isph.mesh_spacing", 0.0, "m", "side of the mesh cells; 0: the particle spacing l0", Range{}.at_least(0));
+  s.real("isph.mesh_headroom", 0.0, "m",
+         "mesh above the highest particle of the start; fluid above the mesh falls freely", Range{}.at_least(0));
+  s.real("isph.volume_relaxation", 0.05, "-",
+         "fraction gamma of a cell's volume excess that the projection removes per step (stops volume drift)",
+         Range{}.at_least(0).at_most(1));
+}
+
 void output_section(config::Schema& s) {
   s.section_doc("output",
                 "What a run writes to its folder: HDF5 snapshots with an XDMF index (open `particles.xdmf` in "
@@ -214,6 +234,7 @@ config::Schema make_schema() {
   fluid_section(s);
   numerics_section(s);
   wcsph_section(s);
+  isph_section(s);
   output_section(s);
   return s;
 }

@@ -10,6 +10,7 @@
 #include "case/bed_setup.hpp"
 #include "column/column_model.hpp"
 #include "geometry/layouts.hpp"
+#include "isph/isph_scheme.hpp"
 #include "wcsph/wcsph_scheme.hpp"
 
 namespace gs {
@@ -136,6 +137,15 @@ KernelType kernel_type(const std::string& name) {
 }
 
 std::unique_ptr<PressureScheme> make_scheme(const config::CaseFile& c, double reference_speed) {
+  if (c.string("numerics.scheme") == "isph") {
+    isph::Parameters p;
+    p.linear_solver = c.string("isph.linear_solver");
+    p.petsc_options = c.string("isph.petsc_options");
+    p.mesh_spacing = c.real("isph.mesh_spacing");
+    p.mesh_headroom = c.real("isph.mesh_headroom");
+    p.volume_relaxation = c.real("isph.volume_relaxation");
+    return std::make_unique<isph::IsphScheme>(p);
+  }
   wcsph::Parameters p;
   p.c0 = c.real("wcsph.sound_speed");
   if (p.c0 == 0.0) p.c0 = c.real("wcsph.sound_speed_factor") * reference_speed;

@@ -126,8 +126,9 @@ int run(const CaseArgs& a, const std::string& out, int threads, bool overwrite) 
   const auto& t = s.scheme->times();
   std::string where = "time per phase:";
   for (std::size_t p = 0; p < gs::phase_names.size(); ++p)
-    where +=
-        fmt::format(" {} {:.1f} %,", gs::phase_names[p], 100.0 * t.seconds(static_cast<gs::Phase>(p)) / r.wall_seconds);
+    if (t.seconds(static_cast<gs::Phase>(p)) > 0.0)
+      where += fmt::format(" {} {:.1f} %,", gs::phase_names[p],
+                           100.0 * t.seconds(static_cast<gs::Phase>(p)) / r.wall_seconds);
   where.pop_back();
   log.line(where);
   std::cout << dir.string() << std::endl;  // the one line on standard output: where the run is

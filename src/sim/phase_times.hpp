@@ -6,9 +6,15 @@
 
 namespace gs {
 
-enum class Phase { Neighbours, DensityFilter, Rates, Integration, Count };
+// DensityFilter is WCSPH's; MeshTransfer and PressureSolve are ISPH's.
+enum class Phase { Neighbours, DensityFilter, Rates, Integration, MeshTransfer, PressureSolve, Count };
 inline constexpr std::array<std::string_view, static_cast<std::size_t>(Phase::Count)> phase_names{
-    "neighbour search", "density filter", "pair forces and continuity", "integration and EOS"};
+    "neighbour search",
+    "density filter",
+    "pair forces and continuity",
+    "integration and EOS",
+    "particle-mesh transfer and assembly",
+    "pressure solve"};
 
 class PhaseTimes {
  public:

@@ -1,0 +1,181 @@
+#include "isph/isph_scheme.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "equations/pair_loop.hpp"
+#include "isph/force_rates.hpp"
+
+namespace gs::isph {
+
+void IsphScheme::initialise(SimState& state) {
+  auto& ps = state.particles;
+  if (ps.size() == 0) throw std::invalid_argument("isph: no particles");
+  // An incompressible fluid keeps its reference density.
+  std::fill(ps.rho.begin(), ps.rho.end(), state.fluid.rho0);
+  const double l0 = state.discretisation.l0;
+  const double dx = params_.mesh_spacing > 0.0 ? params_.mesh_spacing : l0;
+  const auto [xmin, xmax] = std::minmax_element(ps.x.begin(), ps.x.end());
+  const auto [zmin, zmax] = std::minmax_element(ps.z.begin(), ps.z.end());
+  // Particles sit at cell centres: the mesh starts half a spacing before the first particle, so that
+  // the faces of the wall cells lie on the wall surfaces.
+  const mesh::Grid grid = state.domain.periodic_x
+                              ? mesh::cover(state.domain.x_min, state.domain.x_max, *zmin - 0.5 * l0,
+                                            *zmax + 0.5 * l0 + params_.mesh_headroom, dx, true)
+                              : mesh::cover(*xmin - 0.5 * l0, *xmax + 0.5 * l0, *zmin - 0.5 * l0,
+                                            *zmax + 0.5 * l0 + params_.mesh_headroom, dx, false);
+  projection_ = std::make_unique<mesh::Projection>(grid);
+  solver_ = mesh::make_linear_solver(params_.linear_solver, params_.petsc_options);
+  pressure_.assign(grid.cells(), 0.0);
+}
+
+void IsphScheme::resize(std::size_t n) {
+  for (auto* v : {&ax_, &az_, &us_, &ws_, &drag_, &fluid_volume_, &wall_volume_}) {
+    if (n > v->capacity()) v->reserve(n + n / 16);
+    v->resize(n);
+  }
+}
+
+template <class Group>
+void IsphScheme::sweep_pairs(SimState& state) {
+  const double h = state.discretisation.h;
+  Group rates{state.particles, ax_.data(), az_.data(), state.fluid.mu(), 0.01 * h * h};
+  if constexpr (Group::with_stress) {
+    rates.tau = stress_.stress();
+    rates.grad = stress_.gradient();
+  }
+  with_kernel(state.discretisation.kernel, h, [&](const auto& kernel) {
+    for_each_pair(state.neighbours, state.particles, state.domain, kernel, rates);
+  });
+}
+
+void IsphScheme::sweep_forces(SimState& state) {
+  const auto& ps = state.particles;
+  const std::size_t n = ps.size();
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    const bool fluid = ps.kind[i] == Kind::Fluid;
+    ax_[i] = fluid ? state.fluid.gx : 0.0;
+    az_[i] = fluid ? state.fluid.gz : 0.0;
+  }
+  if (!state.turbulence) {
+    sweep_pairs<ForceRates<false>>(state);
+    return;
+  }
+  stress_.begin_sweep(n);  // the stress of this sweep comes from the previous step's gradient
+  sweep_pairs<ForceRates<true>>(state);
+  stress_.finish_sweep(state);
+}
+
+StepInfo IsphScheme::advance(SimState& state) {
+  auto& ps = state.particles;
+  auto& nl = state.neighbours;
+  times_.start();
+  if (nl.needs_rebuild()) {
+    nl.build(ps, state.domain);
+    stress_.permute(nl.last_order());
+  }
+  const std::size_t n = ps.size();
+  resize(n);
+  if (state.porous)
+    update_porosity_and_drag(state, drag_);
+  else
+    std::fill(drag_.begin(), drag_.end(), 0.0);
+  times_.mark(Phase::Neighbours);
+
+  // 1-2. Forces without pressure at t^n, and the time step.
+  sweep_forces(state);
+  times_.mark(Phase::Rates);
+  double umax2 = 0.0, amax2 = 0.0;
+#pragma omp parallel for schedule(static) reduction(max : umax2, amax2)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (ps.kind[i] != Kind::Fluid) continue;
+    umax2 = std::max(umax2, ps.u[i] * ps.u[i] + ps.w[i] * ps.w[i]);
+    amax2 = std::max(amax2, ax_[i] * ax_[i] + az_[i] * az_[i]);
+  }
+  StepInfo info;
+  info.max_accel = std::sqrt(amax2);
+  const double dt = state.time_step.dt(state.discretisation.h, std::sqrt(umax2), state.fluid.nu, info.max_accel);
+
+  // 3. Prediction, and the volumes the mesh reads.
+  const double rho0 = state.fluid.rho0;
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    const bool fluid = ps.kind[i] == Kind::Fluid;
+    const double implicit = 1.0 / (1.0 + dt * drag_[i]);
+    us_[i] = fluid ? (ps.u[i] + dt * ax_[i]) * implicit : 0.0;
+    ws_[i] = fluid ? (ps.w[i] + dt * az_[i]) * implicit : 0.0;
+    fluid_volume_[i] = fluid ? ps.m[i] / (rho0 * ps.phi[i]) : 0.0;
+    wall_volume_[i] = ps.kind[i] == Kind::Wall ? ps.m[i] / rho0 : 0.0;
+  }
+  times_.mark(Phase::Integration);
+
+  // 4. Projection.
+  const mesh::ParticleView view{ps.x, ps.z, us_, ws_, fluid_volume_, wall_volume_, ps.phi, drag_, nl.smoothing_scale()};
+  const mesh::PoissonSystem& system =
+      projection_->assemble(view, dt, {rho0, params_.volume_relaxation, mesh::ProjectionParameters{}.min_theta});
+  times_.mark(Phase::MeshTransfer);
+  last_solve_ = solver_->solve(system, pressure_);
+  times_.mark(Phase::PressureSolve);
+  projection_->set_pressure(pressure_);
+  times_.mark(Phase::MeshTransfer);
+
+  // 5. Correction at x^n, then the move.
+  const mesh::Projection& proj = *projection_;
+  double moved2 = 0.0, speed2 = 0.0;
+  bool finite = true;
+#pragma omp parallel for schedule(static) reduction(max : moved2, speed2) reduction(&& : finite)
+  for (std::size_t i = 0; i < n; ++i) {
+    const double x = ps.x[i], z = ps.z[i];
+    ps.p[i] = proj.pressure(x, z);
+    if (ps.kind[i] != Kind::Fluid) continue;
+    const double c = dt / (rho0 * (1.0 + dt * drag_[i]));
+    ps.u[i] = us_[i] - c * proj.grad_x(x, z);
+    ps.w[i] = ws_[i] - c * proj.grad_z(x, z);
+    ps.x[i] = state.domain.wrap_x(x + dt * ps.u[i]);
+    ps.z[i] = z + dt * ps.w[i];
+    const double s2 = ps.u[i] * ps.u[i] + ps.w[i] * ps.w[i];
+    moved2 = std::max(moved2, s2);
+    speed2 = std::max(speed2, s2);
+    finite =
+        finite && std::isfinite(ps.u[i]) && std::isfinite(ps.w[i]) && std::isfinite(ps.x[i]) && std::isfinite(ps.z[i]);
+  }
+  times_.mark(Phase::Integration);
+  nl.add_displacement(dt * std::sqrt(moved2));
+  info.dt = dt;
+  info.max_speed = std::sqrt(speed2);
+  info.finite = finite && std::isfinite(dt);
+  state.time += dt;
+  ++state.step;
+  return info;
+}
+
+std::string IsphScheme::summary() const {
+  if (!projection_) return "isph (not initialised)";
+  const mesh::Grid& g = projection_->grid();
+  return fmt::format("isph: projection on a {} x {} mesh of {:.4g} m cells, {}, volume relaxation {:.3g}", g.nx, g.nz,
+                     g.dx, solver_->describe(), params_.volume_relaxation);
+}
+
+std::string IsphScheme::summary_toml() const {
+  if (!projection_) return "";
+  const mesh::Grid& g = projection_->grid();
+  return fmt::format("mesh_cells = [{}, {}]\nmesh_spacing = {:.6g}\nlinear_solver = \"{}\"\nvolume_relaxation = {:.6g}",
+                     g.nx, g.nz, g.dx, solver_->name(), params_.volume_relaxation);
+}
+
+void IsphScheme::snapshot_fields(const SimState& state, std::vector<io::ScalarField>& fields) {
+  if (state.turbulence) stress_.add_snapshot_field(state.particles.size(), fields);
+}
+
+std::size_t IsphScheme::bytes() const {
+  std::size_t b = 0;
+  for (const auto* v : {&ax_, &az_, &us_, &ws_, &drag_, &fluid_volume_, &wall_volume_, &pressure_})
+    b += v->capacity() * sizeof(double);
+  return b + stress_.bytes() + (projection_ ? projection_->bytes() : 0);
+}
+
+}  // namespace gs::isph

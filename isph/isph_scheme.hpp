@@ -1,0 +1,60 @@
+#pragma once
+// The incompressible scheme: a projection in the manner of Shao & Lo (2003), with porosity, whose
+// pressure Poisson equation is solved on the Eulerian background mesh (mesh/projection.hpp).
+// One step from t^n:
+//   1. forces at t^n without pressure: gravity, laminar viscosity, the turbulent stress (Eq. 2);
+//   2. time step from the velocity CFL, viscous and force limits (no speed of sound);
+//   3. prediction u* = (u^n + dt a) / (1 + dt K), the drag of Eq. (6) implicit as in WCSPH;
+//   4. projection: the pressure that makes div(phi u) = 0 on the mesh, with a volume relaxation
+//      that keeps the particle volume from drifting;
+//   5. correction u^{n+1} = u* - dt / (rho0 (1 + dt K)) grad p at x^n, then x^{n+1} = x^n + dt u^{n+1}.
+// Particle density stays rho0; particle pressure is the mesh pressure at the particle.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "mesh/linear_solver.hpp"
+#include "mesh/projection.hpp"
+#include "sim/pressure_scheme.hpp"
+#include "sim/turbulent_stress.hpp"
+
+namespace gs::isph {
+
+struct Parameters {
+  std::string linear_solver = "cholmod";  // "cholmod" or "petsc" (mesh/linear_solver.hpp)
+  std::string petsc_options;              // inserted into PETSc's options database
+  double mesh_spacing = 0.0;              // m; 0: the particle spacing l0
+  double mesh_headroom = 0.0;             // m of mesh above the highest particle at the start
+  double volume_relaxation = 0.05;        // gamma of the projection's volume correction
+};
+
+class IsphScheme final : public PressureScheme {
+ public:
+  explicit IsphScheme(Parameters p) : params_(std::move(p)) {}
+  [[nodiscard]] std::string_view name() const override { return "isph"; }
+  void initialise(SimState& state) override;
+  StepInfo advance(SimState& state) override;
+  [[nodiscard]] std::string summary() const override;
+  [[nodiscard]] std::string summary_toml() const override;
+  [[nodiscard]] std::size_t bytes() const override;
+  void snapshot_fields(const SimState& state, std::vector<io::ScalarField>& fields) override;
+  [[nodiscard]] const mesh::Projection& projection() const { return *projection_; }
+  [[nodiscard]] const mesh::SolveReport& last_solve() const { return last_solve_; }
+
+ private:
+  void resize(std::size_t n);
+  // Gravity plus the pair terms of Eq. (2) without pressure, into ax_, az_.
+  void sweep_forces(SimState& state);
+  template <class Group>
+  void sweep_pairs(SimState& state);
+
+  Parameters params_;
+  std::unique_ptr<mesh::Projection> projection_;
+  std::unique_ptr<mesh::LinearSolver> solver_;
+  mesh::SolveReport last_solve_;
+  TurbulentStressField stress_;
+  std::vector<double> ax_, az_, us_, ws_, drag_, fluid_volume_, wall_volume_;
+  std::vector<double> pressure_;  // on the mesh cells, the initial guess of the next solve
+};
+
+}  // namespace gs::isph

@@ -1,0 +1,170 @@
+#include "mesh/particle_transfer.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace gs::mesh {
+
+void ParticleTransfer::bin(const Grid& grid, std::span<const double> x, std::span<const double> z,
+                           std::span<const double> scale) {
+  grid_ = grid;
+  x_ = x;
+  z_ = z;
+  scale_ = scale;
+  max_scale_ = scale.empty() ? 1.0 : std::max(1.0, *std::max_element(scale.begin(), scale.end()));
+  const std::size_t n = x.size(), cells = grid.cells();
+  const auto outside = static_cast<std::uint32_t>(cells);
+  cell_of_.resize(n);
+  cell_start_.assign(cells + 2, 0);
+  for (std::size_t a = 0; a < n; ++a) {
+    const int i = grid.column(static_cast<int>(std::floor((x[a] - grid.x0) / grid.dx)));
+    const double fz = std::floor((z[a] - grid.z0) / grid.dx);
+    const bool in = i >= 0 && std::isfinite(fz) && fz >= 0.0 && fz < grid.nz;
+    cell_of_[a] = in ? static_cast<std::uint32_t>(grid.cell(i, static_cast<int>(fz))) : outside;
+    ++cell_start_[cell_of_[a] + 1];
+  }
+  for (std::size_t c = 0; c <= cells; ++c) cell_start_[c + 1] += cell_start_[c];
+  sorted_.resize(n);
+  std::vector<std::uint32_t> next(cell_start_.begin(), cell_start_.end() - 1);
+  for (std::size_t a = 0; a < n; ++a) sorted_[next[cell_of_[a]]++] = static_cast<std::uint32_t>(a);
+}
+
+template <class F>
+void ParticleTransfer::for_each_near(Staggering s, int i, int k, F&& f) const {
+  const Grid& g = grid_;
+  const double xn = g.node_x(s, i), zn = g.node_z(s, k), reach = 1.5 * max_scale_ * g.dx;
+  const int i0 = static_cast<int>(std::floor((xn - reach - g.x0) / g.dx));
+  int i1 = static_cast<int>(std::floor((xn + reach - g.x0) / g.dx));
+  if (g.periodic_x) i1 = std::min(i1, i0 + g.nx - 1);  // each column once
+  const int k0 = std::max(0, static_cast<int>(std::floor((zn - reach - g.z0) / g.dx)));
+  const int k1 = std::min(g.nz - 1, static_cast<int>(std::floor((zn + reach - g.z0) / g.dx)));
+  const double period = g.nx * g.dx, inv_dx = 1.0 / g.dx;
+  for (int ii = i0; ii <= i1; ++ii) {
+    const int col = g.column(ii);
+    if (col < 0) continue;
+    for (int kk = k0; kk <= k1; ++kk) {
+      const std::size_t c = g.cell(col, kk);
+      for (std::uint32_t n = cell_start_[c]; n < cell_start_[c + 1]; ++n) {
+        const std::uint32_t a = sorted_[n];
+        double ddx = x_[a] - xn;
+        if (g.periodic_x) ddx -= period * std::round(ddx / period);
+        const double sa = scale_.empty() ? 1.0 : scale_[a], inv_s = 1.0 / sa;
+        const double wx = bspline2(ddx * inv_dx * inv_s);
+        if (wx == 0.0) continue;
+        const double wz = bspline2((z_[a] - zn) * inv_dx * inv_s);
+        if (wz == 0.0) continue;
+        f(a, wx * wz * inv_s * inv_s, ddx * inv_dx, (z_[a] - zn) * inv_dx);
+      }
+    }
+  }
+}
+
+void ParticleTransfer::spread(Staggering s, std::span<const double> q, std::vector<double>& out) const {
+  const int nx = grid_.nodes_x(s), nz = grid_.nodes_z(s);
+  out.resize(grid_.nodes(s));
+  const double inv_area = 1.0 / (grid_.dx * grid_.dx);
+#pragma omp parallel for schedule(static)
+  for (int k = 0; k < nz; ++k)
+    for (int i = 0; i < nx; ++i) {
+      double sum = 0.0;
+      for_each_near(s, i, k, [&](std::uint32_t a, double w, double, double) { sum += q[a] * w; });
+      out[grid_.node(s, i, k)] = sum * inv_area;
+    }
+}
+
+void ParticleTransfer::mean(Staggering s, std::span<const double> q, std::span<const double> f,
+                            std::vector<double>& out) const {
+  const int nx = grid_.nodes_x(s), nz = grid_.nodes_z(s);
+  out.resize(grid_.nodes(s));
+#pragma omp parallel for schedule(static)
+  for (int k = 0; k < nz; ++k)
+    for (int i = 0; i < nx; ++i) {
+      double s0 = 0.0, f0 = 0.0;
+      for_each_near(s, i, k, [&](std::uint32_t a, double N, double, double) {
+        s0 += q[a] * N;
+        f0 += q[a] * N * f[a];
+      });
+      out[grid_.node(s, i, k)] = s0 > 0.0 ? f0 / s0 : 0.0;
+    }
+}
+
+void ParticleTransfer::fit(Staggering s, std::span<const double> q, std::span<const double> f,
+                           std::vector<double>& out) const {
+  const int nx = grid_.nodes_x(s), nz = grid_.nodes_z(s);
+  out.resize(grid_.nodes(s));
+#pragma omp parallel for schedule(static)
+  for (int k = 0; k < nz; ++k)
+    for (int i = 0; i < nx; ++i) {
+      // Moments of the weights (offsets in cells) and of the values.
+      double s0 = 0, sx = 0, sz = 0, sxx = 0, sxz = 0, szz = 0, f0 = 0, fx = 0, fz = 0;
+      for_each_near(s, i, k, [&](std::uint32_t a, double N, double ex, double ez) {
+        const double w = q[a] * N, wf = w * f[a];
+        s0 += w;
+        sx += w * ex;
+        sz += w * ez;
+        sxx += w * ex * ex;
+        sxz += w * ex * ez;
+        szz += w * ez * ez;
+        f0 += wf;
+        fx += wf * ex;
+        fz += wf * ez;
+      });
+      double value = 0.0;
+      if (s0 > 0.0) {
+        // Cramer's rule for c0 of [s0 sx sz; sx sxx sxz; sz sxz szz] c = [f0 fx fz].
+        const double m00 = sxx * szz - sxz * sxz, m01 = sx * szz - sxz * sz, m02 = sx * sxz - sxx * sz;
+        const double det = s0 * m00 - sx * m01 + sz * m02;
+        if (det > 1e-3 * s0 * s0 * s0)
+          value = (f0 * m00 - sx * (fx * szz - sxz * fz) + sz * (fx * sxz - sxx * fz)) / det;
+        else
+          value = f0 / s0;
+      }
+      out[grid_.node(s, i, k)] = value;
+    }
+}
+
+double ParticleTransfer::smooth(Staggering s, const std::vector<double>& field, double x, double z) const {
+  const Grid& g = grid_;
+  const int nx = g.nodes_x(s), nz = g.nodes_z(s);
+  const double fx = (x - g.x0) / g.dx - Grid::offset_x(s), fz = (z - g.z0) / g.dx - Grid::offset_z(s);
+  const int ic = static_cast<int>(std::floor(fx + 0.5)), kc = static_cast<int>(std::floor(fz + 0.5));
+  double sum = 0.0, weight = 0.0;
+  for (int k = kc - 1; k <= kc + 1; ++k) {
+    if (k < 0 || k >= nz) continue;
+    const double wz = bspline2(fz - k);
+    for (int i = ic - 1; i <= ic + 1; ++i) {
+      int ii = i;
+      if (g.periodic_x)
+        ii = ((i % nx) + nx) % nx;
+      else if (i < 0 || i >= nx)
+        continue;
+      const double w = wz * bspline2(fx - i);
+      sum += w * field[g.node(s, ii, k)];
+      weight += w;
+    }
+  }
+  return weight > 0.0 ? sum / weight : 0.0;
+}
+
+double ParticleTransfer::interpolate(Staggering s, const std::vector<double>& field, double x, double z) const {
+  const Grid& g = grid_;
+  const int nx = g.nodes_x(s), nz = g.nodes_z(s);
+  const double fx = (x - g.x0) / g.dx - Grid::offset_x(s), fz = (z - g.z0) / g.dx - Grid::offset_z(s);
+  int i = static_cast<int>(std::floor(fx)), k = static_cast<int>(std::floor(fz));
+  int i1 = i + 1;
+  if (g.periodic_x) {
+    i = ((i % nx) + nx) % nx;
+    i1 = (i + 1) % nx;
+  } else {
+    i = std::clamp(i, 0, std::max(0, nx - 2));
+    i1 = std::min(i + 1, nx - 1);
+  }
+  k = std::clamp(k, 0, std::max(0, nz - 2));
+  const int k1 = std::min(k + 1, nz - 1);
+  const double tx = g.periodic_x ? fx - std::floor(fx) : fx - i, tz = fz - k;  // outside: linear extrapolation
+  const double a = field[g.node(s, i, k)], b = field[g.node(s, i1, k)], c = field[g.node(s, i, k1)],
+               d = field[g.node(s, i1, k1)];
+  return (1.0 - tz) * ((1.0 - tx) * a + tx * b) + tz * ((1.0 - tx) * c + tx * d);
+}
+
+}  // namespace gs::mesh

@@ -1,0 +1,197 @@
+// PETSc KSP on a DMDA that matches the grid: every rank assembles the rows it owns (all ranks hold
+// the whole system, as they hold all particles), KSP solves in parallel, and the solution is
+// gathered in natural order on every rank.
+#include <fmt/format.h>
+#include <petscdmda.h>
+#include <petscksp.h>
+
+#include <cstdlib>
+#include <stdexcept>
+#include <string>
+
+#include "mesh/solvers.hpp"
+
+namespace gs::mesh {
+
+namespace {
+
+void check(PetscErrorCode e, const char* what) {
+  if (e != 0) throw std::runtime_error(std::string("petsc: ") + what + " failed (error " + std::to_string(e) + ")");
+}
+
+class PetscSolver final : public LinearSolver {
+ public:
+  PetscSolver(const std::string& options, bool serial) : comm_(serial ? PETSC_COMM_SELF : PETSC_COMM_WORLD) {
+    ensure_petsc();
+    // The solver's own options database, so that two solvers in one process do not share options.
+    check(PetscOptionsCreate(&options_), "PetscOptionsCreate");
+    if (!options.empty()) check(PetscOptionsInsertString(options_, options.c_str()), "reading the options");
+  }
+  ~PetscSolver() override {
+    destroy();
+    PetscOptionsDestroy(&options_);
+  }
+  PetscSolver(const PetscSolver&) = delete;
+  PetscSolver& operator=(const PetscSolver&) = delete;
+
+  [[nodiscard]] std::string_view name() const override { return "petsc"; }
+  [[nodiscard]] std::string describe() const override {
+    if (!ksp_) return "PETSc KSP (not yet set up)";
+    KSPType kt = nullptr;
+    PCType pt = nullptr;
+    PC pc = nullptr;
+    KSPGetType(ksp_, &kt);
+    KSPGetPC(ksp_, &pc);
+    PCGetType(pc, &pt);
+    PetscReal rtol = 0, atol = 0, dtol = 0;
+    PetscInt maxit = 0;
+    KSPGetTolerances(ksp_, &rtol, &atol, &dtol, &maxit);
+    int size = 1;
+    MPI_Comm_size(comm_, &size);
+    return fmt::format("PETSc KSP {}, PC {}, rtol {:.1e}, {} MPI rank(s)", kt ? kt : "?", pt ? pt : "?", rtol, size);
+  }
+
+  SolveReport solve(const PoissonSystem& s, std::vector<double>& p) override {
+    // PETSc objects read the options in force when they are set up, some of them (the multigrid
+    // levels) during the solve: this solver's options are the default database throughout.
+    struct Scope {
+      explicit Scope(PetscOptions o) { check(PetscOptionsPush(o), "PetscOptionsPush"); }
+      ~Scope() { PetscOptionsPop(); }
+    } scope(options_);
+    const Grid& g = s.grid;
+    if (!da_ || g.nx != grid_.nx || g.nz != grid_.nz || g.periodic_x != grid_.periodic_x) set_up(g);
+    check(MatZeroEntries(A_), "MatZeroEntries");
+    PetscInt xs, ys, xm, ym;
+    check(DMDAGetCorners(da_, &xs, &ys, nullptr, &xm, &ym, nullptr), "DMDAGetCorners");
+    PetscScalar** b = nullptr;
+    PetscScalar** x = nullptr;
+    check(DMDAVecGetArray(da_, b_, &b), "DMDAVecGetArray");
+    check(DMDAVecGetArray(da_, x_, &x), "DMDAVecGetArray");
+    for (PetscInt k = ys; k < ys + ym; ++k)
+      for (PetscInt i = xs; i < xs + xm; ++i) {
+        const auto ii = static_cast<int>(i), kk = static_cast<int>(k);
+        const std::size_t c = g.cell(ii, kk);
+        MatStencil row{};
+        row.i = i;
+        row.j = k;
+        MatStencil col[5];
+        PetscScalar v[5];
+        int n = 0;
+        auto add = [&](PetscInt ci, PetscInt cj, double value) {
+          col[n] = MatStencil{};
+          col[n].i = ci;
+          col[n].j = cj;
+          v[n++] = value;
+        };
+        add(i, k, s.diag[c]);
+        // Periodic DMDAs take i - 1 and i + 1 past the edges and wrap them.
+        if (g.periodic_x || ii + 1 < g.nx) add(i + 1, k, -s.east[c]);
+        if (g.periodic_x || ii > 0) add(i - 1, k, -s.east[g.cell(g.column(ii - 1), kk)]);
+        if (kk + 1 < g.nz) add(i, k + 1, -s.north[c]);
+        if (kk > 0) add(i, k - 1, -s.north[g.cell(ii, kk - 1)]);
+        check(MatSetValuesStencil(A_, 1, &row, n, col, v, INSERT_VALUES), "MatSetValuesStencil");
+        b[k][i] = s.rhs[c];
+        x[k][i] = p.size() == g.cells() ? p[c] : 0.0;
+      }
+    check(DMDAVecRestoreArray(da_, b_, &b), "DMDAVecRestoreArray");
+    check(DMDAVecRestoreArray(da_, x_, &x), "DMDAVecRestoreArray");
+    check(MatAssemblyBegin(A_, MAT_FINAL_ASSEMBLY), "MatAssemblyBegin");
+    check(MatAssemblyEnd(A_, MAT_FINAL_ASSEMBLY), "MatAssemblyEnd");
+    check(KSPSetOperators(ksp_, A_, A_), "KSPSetOperators");
+    check(KSPSolve(ksp_, b_, x_), "KSPSolve");
+    KSPConvergedReason reason;
+    check(KSPGetConvergedReason(ksp_, &reason), "KSPGetConvergedReason");
+    if (reason < 0)
+      throw std::runtime_error("petsc: the pressure solve diverged (KSPConvergedReason " + std::to_string(reason) +
+                               "); try other -ksp_type / -pc_type options");
+    PetscInt its = 0;
+    check(KSPGetIterationNumber(ksp_, &its), "KSPGetIterationNumber");
+    // Global (PETSc) order -> natural order -> every rank.
+    check(DMDAGlobalToNaturalBegin(da_, x_, INSERT_VALUES, natural_), "DMDAGlobalToNaturalBegin");
+    check(DMDAGlobalToNaturalEnd(da_, x_, INSERT_VALUES, natural_), "DMDAGlobalToNaturalEnd");
+    check(VecScatterBegin(to_all_, natural_, all_, INSERT_VALUES, SCATTER_FORWARD), "VecScatterBegin");
+    check(VecScatterEnd(to_all_, natural_, all_, INSERT_VALUES, SCATTER_FORWARD), "VecScatterEnd");
+    const PetscScalar* a = nullptr;
+    check(VecGetArrayRead(all_, &a), "VecGetArrayRead");
+    p.assign(a, a + g.cells());
+    check(VecRestoreArrayRead(all_, &a), "VecRestoreArrayRead");
+    return {static_cast<int>(its), relative_residual(s, p)};
+  }
+
+ private:
+  void set_up(const Grid& g) {
+    destroy();
+    grid_ = g;
+    check(DMDACreate2d(comm_, g.periodic_x ? DM_BOUNDARY_PERIODIC : DM_BOUNDARY_NONE, DM_BOUNDARY_NONE,
+                       DMDA_STENCIL_STAR, g.nx, g.nz, PETSC_DECIDE, PETSC_DECIDE, 1, 1, nullptr, nullptr, &da_),
+          "DMDACreate2d");
+    check(DMSetUp(da_), "DMSetUp");
+    check(DMCreateMatrix(da_, &A_), "DMCreateMatrix");
+    check(MatSetOption(A_, MAT_SYMMETRIC, PETSC_TRUE), "MatSetOption");
+    check(DMCreateGlobalVector(da_, &b_), "DMCreateGlobalVector");
+    check(VecDuplicate(b_, &x_), "VecDuplicate");
+    check(DMDACreateNaturalVector(da_, &natural_), "DMDACreateNaturalVector");
+    check(VecScatterCreateToAll(natural_, &to_all_, &all_), "VecScatterCreateToAll");
+    check(KSPCreate(comm_, &ksp_), "KSPCreate");
+    check(KSPSetType(ksp_, KSPCG), "KSPSetType");
+    PC pc = nullptr;
+    check(KSPGetPC(ksp_, &pc), "KSPGetPC");
+    check(PCSetType(pc, PCGAMG), "PCSetType");
+    check(KSPSetTolerances(ksp_, 1e-10, 1e-50, PETSC_DEFAULT, 10000), "KSPSetTolerances");
+    // The tolerance applies to the true residual, |b - A p| / |b|, as CHOLMOD's figure does.
+    check(KSPSetNormType(ksp_, KSP_NORM_UNPRECONDITIONED), "KSPSetNormType");
+    check(KSPSetInitialGuessNonzero(ksp_, PETSC_TRUE), "KSPSetInitialGuessNonzero");
+    check(KSPSetFromOptions(ksp_), "KSPSetFromOptions");
+  }
+  void destroy() {
+    if (!da_) return;
+    KSPDestroy(&ksp_);
+    VecScatterDestroy(&to_all_);
+    VecDestroy(&all_);
+    VecDestroy(&natural_);
+    VecDestroy(&x_);
+    VecDestroy(&b_);
+    MatDestroy(&A_);
+    DMDestroy(&da_);
+  }
+
+  MPI_Comm comm_;
+  PetscOptions options_ = nullptr;
+  Grid grid_;
+  DM da_ = nullptr;
+  Mat A_ = nullptr;
+  Vec b_ = nullptr, x_ = nullptr, natural_ = nullptr, all_ = nullptr;
+  VecScatter to_all_ = nullptr;
+  KSP ksp_ = nullptr;
+};
+
+}  // namespace
+
+void ensure_petsc() {
+  PetscBool initialised = PETSC_FALSE;
+  PetscInitialized(&initialised);
+  if (initialised) return;
+  // No command-line arguments: options come from the case file and --set (isph.petsc_options).
+  check(PetscInitializeNoArguments(), "PetscInitialize");
+  std::atexit([] { PetscFinalize(); });
+}
+
+int petsc_rank() {
+  ensure_petsc();
+  int r = 0;
+  MPI_Comm_rank(PETSC_COMM_WORLD, &r);
+  return r;
+}
+
+int petsc_size() {
+  ensure_petsc();
+  int s = 1;
+  MPI_Comm_size(PETSC_COMM_WORLD, &s);
+  return s;
+}
+
+std::unique_ptr<LinearSolver> make_petsc_solver(const std::string& options, bool serial) {
+  return std::make_unique<PetscSolver>(options, serial);
+}
+
+}  // namespace gs::mesh

@@ -1,0 +1,36 @@
+#pragma once
+// A symmetric positive-definite 5-point system on the cells of a grid, as both linear solvers take it:
+//   diag_c p_c - east_c p_E - east_W p_W - north_c p_N - north_S p_S = rhs_c,
+// where E, W, N, S are the neighbours of cell c and east_c (north_c) couples c with its east (north)
+// neighbour. A coupling across the grid's edge is zero unless the grid is periodic in x.
+#include <vector>
+
+#include "mesh/grid.hpp"
+
+namespace gs::mesh {
+
+struct PoissonSystem {
+  Grid grid;
+  std::vector<double> diag, east, north, rhs;
+
+  void reset(const Grid& g) {
+    grid = g;
+    const std::size_t n = g.cells();
+    diag.assign(n, 0.0);
+    east.assign(n, 0.0);
+    north.assign(n, 0.0);
+    rhs.assign(n, 0.0);
+  }
+  // A p at cell c (for residuals and tests).
+  [[nodiscard]] double apply(const std::vector<double>& p, int i, int k) const {
+    const std::size_t c = grid.cell(i, k);
+    double s = diag[c] * p[c];
+    if (const int e = grid.column(i + 1); e >= 0) s -= east[c] * p[grid.cell(e, k)];
+    if (const int w = grid.column(i - 1); w >= 0) s -= east[grid.cell(w, k)] * p[grid.cell(w, k)];
+    if (k + 1 < grid.nz) s -= north[c] * p[grid.cell(i, k + 1)];
+    if (k > 0) s -= north[grid.cell(i, k - 1)] * p[grid.cell(i, k - 1)];
+    return s;
+  }
+};
+
+}  // namespace gs::mesh

@@ -1,0 +1,260 @@
+#include "mesh/projection.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace gs::mesh {
+
+Projection::Projection(const Grid& grid) : grid_(grid) {
+  if (grid.nx < 3 || grid.nz < 2) throw std::invalid_argument("mesh: the projection needs at least 3 x 2 cells");
+}
+
+Projection::Across Projection::across(int i, int k, int di, int dk) const {
+  const int col = grid_.column(i + di), row = k + dk;
+  if (row >= grid_.nz) return {-1, CellType::Air};
+  if (col < 0 || row < 0) return {-1, CellType::Solid};
+  const auto n = static_cast<long>(grid_.cell(col, row));
+  return {n, type_[static_cast<std::size_t>(n)]};
+}
+
+double Projection::theta(std::size_t c, long n) const {
+  const double pc = psi_[c], pn = n < 0 ? -0.5 : psi_[static_cast<std::size_t>(n)];
+  const double t = pc - pn > 0.0 ? pc / (pc - pn) : 1.0;
+  return std::clamp(t, params_.min_theta, 1.0);
+}
+
+void Projection::classify() {
+  const std::size_t n = grid_.cells();
+  type_.resize(n);
+  psi_.resize(n);
+  for (std::size_t c = 0; c < n; ++c) {
+    psi_[c] = f_.fill[c] + f_.wall_fill[c] - 0.5;
+    type_[c] = f_.wall_fill[c] >= 0.5 ? CellType::Solid : (psi_[c] >= 0.0 ? CellType::Fluid : CellType::Air);
+  }
+  // A closed or fully periodic body of fluid fixes its pressure level at one cell.
+  pinned_ = -1;
+  long first = -1;
+  for (int k = 0; k < grid_.nz; ++k)
+    for (int i = 0; i < grid_.nx; ++i) {
+      const std::size_t c = grid_.cell(i, k);
+      if (type_[c] != CellType::Fluid) continue;
+      if (first < 0) first = static_cast<long>(c);
+      for (const auto& [di, dk] : {std::pair{1, 0}, {-1, 0}, {0, 1}, {0, -1}})
+        if (across(i, k, di, dk).type == CellType::Air) return;
+    }
+  pinned_ = first;
+}
+
+const PoissonSystem& Projection::assemble(const ParticleView& v, double dt, const ProjectionParameters& params) {
+  transfer_.bin(grid_, v.x, v.z, v.scale);
+  MeshFields& f = f_;  // reused from step to step: no allocation once sized
+  transfer_.spread(Staggering::Centre, v.fluid_volume, f.fill);
+  transfer_.spread(Staggering::Centre, v.wall_volume, f.wall_fill);
+  // The velocity goes by the weighted mean, whose weights are those of the gradient's way back
+  // (smooth): the pair is adjoint, so the correction cannot amplify particle-scale velocity modes.
+  transfer_.mean(Staggering::XFace, v.fluid_volume, v.u, f.ux);
+  transfer_.mean(Staggering::ZFace, v.fluid_volume, v.w, f.uz);
+  transfer_.fit(Staggering::XFace, v.fluid_volume, v.phi, f.phix);
+  transfer_.fit(Staggering::ZFace, v.fluid_volume, v.phi, f.phiz);
+  transfer_.fit(Staggering::XFace, v.fluid_volume, v.drag, f.kx);
+  transfer_.fit(Staggering::ZFace, v.fluid_volume, v.drag, f.kz);
+  return build_system(dt, params);
+}
+
+const PoissonSystem& Projection::assemble(MeshFields fields, double dt, const ProjectionParameters& params) {
+  f_ = std::move(fields);
+  return build_system(dt, params);
+}
+
+const PoissonSystem& Projection::build_system(double dt, const ProjectionParameters& params) {
+  const std::size_t nc = grid_.cells(), nfx = grid_.nodes(Staggering::XFace), nfz = grid_.nodes(Staggering::ZFace);
+  if (f_.fill.size() != nc || f_.wall_fill.size() != nc || f_.ux.size() != nfx || f_.phix.size() != nfx ||
+      f_.kx.size() != nfx || f_.uz.size() != nfz || f_.phiz.size() != nfz || f_.kz.size() != nfz)
+    throw std::invalid_argument("mesh: fields of the wrong size for the grid");
+  params_ = params;
+  dt_ = dt;
+  classify();
+  auto face_beta = [&](std::vector<double>& phi, const std::vector<double>& k, std::vector<double>& beta) {
+    beta.resize(phi.size());
+    for (std::size_t f = 0; f < phi.size(); ++f) {
+      phi[f] = phi[f] > 0.0 ? std::min(phi[f], 1.0) : 1.0;  // no particle near: clear water
+      beta[f] = phi[f] / (params_.rho * (1.0 + dt * std::max(0.0, k[f])));
+    }
+  };
+  face_beta(f_.phix, f_.kx, betax_);
+  face_beta(f_.phiz, f_.kz, betaz_);
+
+  system_.reset(grid_);
+  const double inv_dx = 1.0 / grid_.dx, inv_dx2 = inv_dx * inv_dx;
+  for (int k = 0; k < grid_.nz; ++k)
+    for (int i = 0; i < grid_.nx; ++i) {
+      const std::size_t c = grid_.cell(i, k);
+      if (type_[c] != CellType::Fluid || static_cast<long>(c) == pinned_) {
+        system_.diag[c] = 1.0;
+        continue;
+      }
+      // The four faces: east, west, north, south; their node, beta, outward flux sign.
+      const std::size_t fe = grid_.node(Staggering::XFace, grid_.periodic_x ? grid_.column(i + 1) : i + 1, k),
+                        fw = grid_.node(Staggering::XFace, i, k), fn = grid_.node(Staggering::ZFace, i, k + 1),
+                        fs = grid_.node(Staggering::ZFace, i, k);
+      struct Face {
+        int di, dk;
+        double beta, phi, u, sign;
+        double* coupling;  // set by the east and north faces only: the matrix is symmetric
+      };
+      const Face faces[4] = {{1, 0, betax_[fe], f_.phix[fe], f_.ux[fe], 1.0, &system_.east[c]},
+                             {-1, 0, betax_[fw], f_.phix[fw], f_.ux[fw], -1.0, nullptr},
+                             {0, 1, betaz_[fn], f_.phiz[fn], f_.uz[fn], 1.0, &system_.north[c]},
+                             {0, -1, betaz_[fs], f_.phiz[fs], f_.uz[fs], -1.0, nullptr}};
+      double div = 0.0, phi_c = 0.0;
+      bool full = true;
+      for (const Face& f : faces) {
+        const Across n = across(i, k, f.di, f.dk);
+        phi_c += 0.25 * f.phi;
+        if (n.type == CellType::Solid) continue;  // no flux through a wall
+        div += f.sign * f.phi * f.u * inv_dx;
+        if (n.type == CellType::Air) {
+          full = false;
+          system_.diag[c] += f.beta * inv_dx2 / theta(c, n.cell);
+          continue;
+        }
+        system_.diag[c] += f.beta * inv_dx2;
+        if (f.coupling && n.cell != pinned_) *f.coupling = f.beta * inv_dx2;
+      }
+      double rhs = -div / dt;
+      if (full && params_.volume_relaxation > 0.0)
+        rhs += params_.volume_relaxation * phi_c * (f_.fill[c] + f_.wall_fill[c] - 1.0) / (dt * dt);
+      system_.rhs[c] = rhs;
+    }
+  return system_;
+}
+
+void Projection::set_pressure(const std::vector<double>& p) {
+  p_ = p;
+  face_gradients();
+  extend_pressure();
+}
+
+void Projection::face_gradients() {
+  const double inv_dx = 1.0 / grid_.dx;
+  // Gradient across a face from the lower cell l to the upper cell r (in x or z).
+  auto gradient = [&](long l, CellType tl, long r, CellType tr, double u, double k) {
+    const double stop = params_.rho * (1.0 + dt_ * std::max(0.0, k)) * u / dt_;  // u_n -> 0 at a wall
+    const bool fl = tl == CellType::Fluid, fr = tr == CellType::Fluid;
+    if (fl && fr) return (p_[static_cast<std::size_t>(r)] - p_[static_cast<std::size_t>(l)]) * inv_dx;
+    if (fl && tr == CellType::Air)
+      return -p_[static_cast<std::size_t>(l)] * inv_dx / theta(static_cast<std::size_t>(l), r);
+    if (fr && tl == CellType::Air)
+      return p_[static_cast<std::size_t>(r)] * inv_dx / theta(static_cast<std::size_t>(r), l);
+    if ((fl || fr) && (tl == CellType::Solid || tr == CellType::Solid)) return stop;
+    if (tl == CellType::Air && tr == CellType::Solid) return std::max(0.0, stop);  // only into the wall
+    if (tl == CellType::Solid && tr == CellType::Air) return std::min(0.0, stop);
+    return 0.0;
+  };
+  gx_.resize(grid_.nodes(Staggering::XFace));
+  gz_.resize(grid_.nodes(Staggering::ZFace));
+  for (int k = 0; k < grid_.nz; ++k)
+    for (int i = 0; i < grid_.nodes_x(Staggering::XFace); ++i) {
+      const Across l = across(i, k, -1, 0), r = across(i - 1, k, 1, 0);
+      const std::size_t f = grid_.node(Staggering::XFace, i, k);
+      gx_[f] = gradient(l.cell, l.type, r.cell, r.type, f_.ux[f], f_.kx[f]);
+    }
+  for (int k = 0; k <= grid_.nz; ++k)
+    for (int i = 0; i < grid_.nx; ++i) {
+      const Across l = across(i, k, 0, -1), r = across(i, k - 1, 0, 1);
+      const std::size_t f = grid_.node(Staggering::ZFace, i, k);
+      gz_[f] = gradient(l.cell, l.type, r.cell, r.type, f_.uz[f], f_.kz[f]);
+    }
+  extrapolate_gradient(Staggering::XFace, gx_);
+  extrapolate_gradient(Staggering::ZFace, gz_);
+}
+
+void Projection::extrapolate_gradient(Staggering s, std::vector<double>& g) {
+  // A face with fluid on neither side takes the mean of its neighbours (same staggering) that have,
+  // so that a particle next to a wall or the free surface interpolates the gradient of the fluid
+  // and not a zero from inside the wall or the air.
+  const int nx = grid_.nodes_x(s), nz = grid_.nodes_z(s);
+  auto has_fluid = [&](int i, int k) {
+    const int di = s == Staggering::XFace ? 1 : 0, dk = 1 - di;
+    return across(i, k, -di, -dk).type == CellType::Fluid || across(i, k, 0, 0).type == CellType::Fluid;
+  };
+  scratch_ = g;
+  for (int k = 0; k < nz; ++k)
+    for (int i = 0; i < nx; ++i) {
+      if (has_fluid(i, k)) continue;
+      double sum = 0.0;
+      int count = 0;
+      for (const auto& [di, dk] : {std::pair{1, 0}, {-1, 0}, {0, 1}, {0, -1}}) {
+        int ii = i + di;
+        const int kk = k + dk;
+        if (grid_.periodic_x) ii = (ii + nx) % nx;
+        if (ii < 0 || ii >= nx || kk < 0 || kk >= nz || !has_fluid(ii, kk)) continue;
+        sum += g[grid_.node(s, ii, kk)];
+        ++count;
+      }
+      if (count > 0) scratch_[grid_.node(s, i, k)] = sum / count;
+    }
+  g.swap(scratch_);
+}
+
+void Projection::extend_pressure() {
+  p_ext_.assign(grid_.cells(), 0.0);
+  for (int k = 0; k < grid_.nz; ++k)
+    for (int i = 0; i < grid_.nx; ++i) {
+      const std::size_t c = grid_.cell(i, k);
+      if (type_[c] == CellType::Fluid) {
+        p_ext_[c] = p_[c];
+        continue;
+      }
+      // From each fluid neighbour n along the face gradient g: p_c = p_n + g (x_c - x_n).
+      double sum = 0.0;
+      int count = 0;
+      auto from = [&](const Across& n, double g, double step) {
+        if (n.type != CellType::Fluid) return;
+        sum += p_[static_cast<std::size_t>(n.cell)] + g * step;
+        ++count;
+      };
+      const int fe = grid_.periodic_x ? grid_.column(i + 1) : i + 1;
+      from(across(i, k, 1, 0), gx_[grid_.node(Staggering::XFace, fe, k)], -grid_.dx);
+      from(across(i, k, -1, 0), gx_[grid_.node(Staggering::XFace, i, k)], grid_.dx);
+      from(across(i, k, 0, 1), gz_[grid_.node(Staggering::ZFace, i, k + 1)], -grid_.dx);
+      from(across(i, k, 0, -1), gz_[grid_.node(Staggering::ZFace, i, k)], grid_.dx);
+      if (count > 0) p_ext_[c] = sum / count;
+    }
+}
+
+double Projection::grad_x(double x, double z) const { return transfer_.smooth(Staggering::XFace, gx_, x, z); }
+double Projection::grad_z(double x, double z) const { return transfer_.smooth(Staggering::ZFace, gz_, x, z); }
+double Projection::pressure(double x, double z) const {
+  return transfer_.interpolate(Staggering::Centre, p_ext_, x, z);
+}
+
+std::size_t Projection::fluid_cells() const {
+  return static_cast<std::size_t>(std::count(type_.begin(), type_.end(), CellType::Fluid));
+}
+
+double Projection::corrected_divergence(int i, int k) const {
+  const int fe = grid_.periodic_x ? grid_.column(i + 1) : i + 1;
+  const std::size_t faces_x[2] = {grid_.node(Staggering::XFace, fe, k), grid_.node(Staggering::XFace, i, k)};
+  const std::size_t faces_z[2] = {grid_.node(Staggering::ZFace, i, k + 1), grid_.node(Staggering::ZFace, i, k)};
+  const Across nx[2] = {across(i, k, 1, 0), across(i, k, -1, 0)}, nz[2] = {across(i, k, 0, 1), across(i, k, 0, -1)};
+  double div = 0.0;
+  for (int s = 0; s < 2; ++s) {
+    const double sign = s == 0 ? 1.0 : -1.0;
+    const std::size_t fx = faces_x[s], fz = faces_z[s];
+    if (nx[s].type != CellType::Solid) div += sign * (f_.phix[fx] * f_.ux[fx] - dt_ * betax_[fx] * gx_[fx]);
+    if (nz[s].type != CellType::Solid) div += sign * (f_.phiz[fz] * f_.uz[fz] - dt_ * betaz_[fz] * gz_[fz]);
+  }
+  return div / grid_.dx;
+}
+
+std::size_t Projection::bytes() const {
+  std::size_t b = 0;
+  for (const auto* v : {&f_.fill, &f_.wall_fill, &psi_,         &f_.ux,        &f_.uz,         &f_.phix,    &f_.phiz,
+                        &f_.kx,   &f_.kz,        &betax_,       &betaz_,       &gx_,           &gz_,        &p_,
+                        &p_ext_,  &scratch_,     &system_.diag, &system_.east, &system_.north, &system_.rhs})
+    b += v->capacity() * sizeof(double);
+  return b + type_.capacity();
+}
+
+}  // namespace gs::mesh

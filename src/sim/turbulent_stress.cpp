@@ -1,0 +1,57 @@
+#include "sim/turbulent_stress.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace gs {
+
+void TurbulentStressField::begin_sweep(std::size_t n) {
+  grad_.assign(n, VelocityGradient{0.0, 0.0, 0.0, 0.0});
+  tau_.resize(n, Stress{0.0, 0.0, 0.0});
+}
+
+void TurbulentStressField::finish_sweep(const SimState& state) {
+  const auto& ps = state.particles;
+  const TurbulenceClosure& closure = *state.turbulence;
+  const std::size_t n = ps.size();
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i)
+    tau_[i] = ps.kind[i] == Kind::Fluid ? closure.stress(ps.rho[i], grad_[i], ps.z[i]) : Stress{0.0, 0.0, 0.0};
+}
+
+void TurbulentStressField::permute(const std::vector<std::uint32_t>& order) {
+  if (tau_.empty()) return;
+  scratch_.resize(order.size());
+  for (std::size_t i = 0; i < order.size(); ++i) scratch_[i] = order[i] < tau_.size() ? tau_[order[i]] : Stress{};
+  tau_.swap(scratch_);
+}
+
+void TurbulentStressField::add_snapshot_field(std::size_t n, std::vector<io::ScalarField>& fields) {
+  shear_out_.assign(n, 0.0);
+  for (std::size_t i = 0; i < std::min(tau_.size(), n); ++i) shear_out_[i] = -tau_[i].xz;
+  fields.push_back({"modelled_shear_stress", "Pa", shear_out_});
+}
+
+std::size_t TurbulentStressField::bytes() const {
+  return (tau_.capacity() + scratch_.capacity()) * sizeof(Stress) + grad_.capacity() * sizeof(VelocityGradient) +
+         shear_out_.capacity() * sizeof(double);
+}
+
+void update_porosity_and_drag(SimState& state, std::vector<double>& drag) {
+  auto& ps = state.particles;
+  const PorousMedium& medium = *state.porous;
+  const std::size_t n = ps.size();
+  drag.resize(n);
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (ps.kind[i] != Kind::Fluid) {
+      drag[i] = 0.0;
+      continue;
+    }
+    ps.phi[i] = medium.porosity(ps.z[i]);
+    const auto k = medium.drag(ps.z[i], ps.phi[i]);
+    drag[i] = k.kv + k.kd * std::hypot(ps.u[i], ps.w[i]);
+  }
+}
+
+}  // namespace gs

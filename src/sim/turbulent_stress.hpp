@@ -1,0 +1,37 @@
+#pragma once
+// The sub-particle-scale stress field both schemes carry from sweep to sweep (Section 3.3): a sweep
+// reads the stress of the previous one and sums the velocity gradient that gives the next.
+#include <cstdint>
+#include <vector>
+
+#include "io/snapshot_writer.hpp"
+#include "sim/state.hpp"
+
+namespace gs {
+
+class TurbulentStressField {
+ public:
+  // Before a sweep: the gradient zeroed, the stress sized (zero for new particles).
+  void begin_sweep(std::size_t n);
+  // After it: the stress of every fluid particle from its gradient (zero on the others).
+  void finish_sweep(const SimState& state);
+  // Carries the stress along when the neighbour list reorders the particles.
+  void permute(const std::vector<std::uint32_t>& order);
+  // "modelled_shear_stress", rho nu_t (du/dz + dw/dx) = -tau_xz (Pa), from the last sweep.
+  void add_snapshot_field(std::size_t n, std::vector<io::ScalarField>& fields);
+  [[nodiscard]] bool empty() const { return tau_.empty(); }
+  [[nodiscard]] const Stress* stress() const { return tau_.data(); }
+  [[nodiscard]] VelocityGradient* gradient() { return grad_.data(); }
+  [[nodiscard]] std::size_t bytes() const;
+
+ private:
+  std::vector<Stress> tau_, scratch_;  // paper's sign (sph_terms.hpp)
+  std::vector<VelocityGradient> grad_;
+  std::vector<double> shear_out_;
+};
+
+// The porosity of every fluid particle from its elevation, and its drag rate K = K_v + K_d |u| (Eq. 6)
+// into drag (0 for the other particles).
+void update_porosity_and_drag(SimState& state, std::vector<double>& drag);
+
+}  // namespace gs
