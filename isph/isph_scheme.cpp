@@ -114,9 +114,14 @@ StepInfo IsphScheme::advance(SimState& state) {
   times_.mark(Phase::Integration);
 
   // 4. Projection.
-  const mesh::ParticleView view{ps.x, ps.z, us_, ws_, fluid_volume_, wall_volume_, ps.phi, drag_, nl.smoothing_scale()};
+  // Clear water needs no porosity or drag on the mesh.
+  const bool porous = state.porous.has_value();
+  const std::span<const double> phi = porous ? std::span<const double>(ps.phi) : std::span<const double>(),
+                                drag = porous ? std::span<const double>(drag_) : std::span<const double>();
+  const mesh::ParticleView view{ps.x, ps.z, us_, ws_, fluid_volume_, wall_volume_, phi, drag, nl.smoothing_scale()};
+  const double gamma = params_.volume_relaxation_time > 0.0 ? std::min(1.0, dt / params_.volume_relaxation_time) : 0.0;
   const mesh::PoissonSystem& system =
-      projection_->assemble(view, dt, {rho0, params_.volume_relaxation, mesh::ProjectionParameters{}.min_theta});
+      projection_->assemble(view, dt, {rho0, gamma, mesh::ProjectionParameters{}.min_theta});
   times_.mark(Phase::MeshTransfer);
   last_solve_ = solver_->solve(system, pressure_);
   times_.mark(Phase::PressureSolve);
@@ -156,15 +161,15 @@ StepInfo IsphScheme::advance(SimState& state) {
 std::string IsphScheme::summary() const {
   if (!projection_) return "isph (not initialised)";
   const mesh::Grid& g = projection_->grid();
-  return fmt::format("isph: projection on a {} x {} mesh of {:.4g} m cells, {}, volume relaxation {:.3g}", g.nx, g.nz,
-                     g.dx, solver_->describe(), params_.volume_relaxation);
+  return fmt::format("isph: projection on a {} x {} mesh of {:.4g} m cells, {}, volume relaxation over {:.3g} s", g.nx, g.nz,
+                     g.dx, solver_->describe(), params_.volume_relaxation_time);
 }
 
 std::string IsphScheme::summary_toml() const {
   if (!projection_) return "";
   const mesh::Grid& g = projection_->grid();
-  return fmt::format("mesh_cells = [{}, {}]\nmesh_spacing = {:.6g}\nlinear_solver = \"{}\"\nvolume_relaxation = {:.6g}",
-                     g.nx, g.nz, g.dx, solver_->name(), params_.volume_relaxation);
+  return fmt::format("mesh_cells = [{}, {}]\nmesh_spacing = {:.6g}\nlinear_solver = \"{}\"\nvolume_relaxation_time = {:.6g}",
+                     g.nx, g.nz, g.dx, solver_->name(), params_.volume_relaxation_time);
 }
 
 void IsphScheme::snapshot_fields(const SimState& state, std::vector<io::ScalarField>& fields) {

@@ -88,39 +88,37 @@ void ParticleTransfer::mean(Staggering s, std::span<const double> q, std::span<c
     }
 }
 
+double ParticleTransfer::fit_node(Staggering s, int i, int k, std::span<const double> q,
+                                  std::span<const double> f) const {
+  // Moments of the weights (offsets in cells) and of the values.
+  double s0 = 0, sx = 0, sz = 0, sxx = 0, sxz = 0, szz = 0, f0 = 0, fx = 0, fz = 0;
+  for_each_near(s, i, k, [&](std::uint32_t a, double N, double ex, double ez) {
+    const double w = q[a] * N, wf = w * f[a];
+    s0 += w;
+    sx += w * ex;
+    sz += w * ez;
+    sxx += w * ex * ex;
+    sxz += w * ex * ez;
+    szz += w * ez * ez;
+    f0 += wf;
+    fx += wf * ex;
+    fz += wf * ez;
+  });
+  if (!(s0 > 0.0)) return 0.0;
+  // Cramer's rule for c0 of [s0 sx sz; sx sxx sxz; sz sxz szz] c = [f0 fx fz].
+  const double m00 = sxx * szz - sxz * sxz, m01 = sx * szz - sxz * sz, m02 = sx * sxz - sxx * sz;
+  const double det = s0 * m00 - sx * m01 + sz * m02;
+  if (det > 1e-3 * s0 * s0 * s0) return (f0 * m00 - sx * (fx * szz - sxz * fz) + sz * (fx * sxz - sxx * fz)) / det;
+  return f0 / s0;
+}
+
 void ParticleTransfer::fit(Staggering s, std::span<const double> q, std::span<const double> f,
                            std::vector<double>& out) const {
   const int nx = grid_.nodes_x(s), nz = grid_.nodes_z(s);
   out.resize(grid_.nodes(s));
 #pragma omp parallel for schedule(static)
   for (int k = 0; k < nz; ++k)
-    for (int i = 0; i < nx; ++i) {
-      // Moments of the weights (offsets in cells) and of the values.
-      double s0 = 0, sx = 0, sz = 0, sxx = 0, sxz = 0, szz = 0, f0 = 0, fx = 0, fz = 0;
-      for_each_near(s, i, k, [&](std::uint32_t a, double N, double ex, double ez) {
-        const double w = q[a] * N, wf = w * f[a];
-        s0 += w;
-        sx += w * ex;
-        sz += w * ez;
-        sxx += w * ex * ex;
-        sxz += w * ex * ez;
-        szz += w * ez * ez;
-        f0 += wf;
-        fx += wf * ex;
-        fz += wf * ez;
-      });
-      double value = 0.0;
-      if (s0 > 0.0) {
-        // Cramer's rule for c0 of [s0 sx sz; sx sxx sxz; sz sxz szz] c = [f0 fx fz].
-        const double m00 = sxx * szz - sxz * sxz, m01 = sx * szz - sxz * sz, m02 = sx * sxz - sxx * sz;
-        const double det = s0 * m00 - sx * m01 + sz * m02;
-        if (det > 1e-3 * s0 * s0 * s0)
-          value = (f0 * m00 - sx * (fx * szz - sxz * fz) + sz * (fx * sxz - sxx * fz)) / det;
-        else
-          value = f0 / s0;
-      }
-      out[grid_.node(s, i, k)] = value;
-    }
+    for (int i = 0; i < nx; ++i) out[grid_.node(s, i, k)] = fit_node(s, i, k, q, f);
 }
 
 double ParticleTransfer::smooth(Staggering s, const std::vector<double>& field, double x, double z) const {

@@ -19,16 +19,38 @@ void check(PetscErrorCode e, const char* what) {
   if (e != 0) throw std::runtime_error(std::string("petsc: ") + what + " failed (error " + std::to_string(e) + ")");
 }
 
+// Makes a solver's options database the default one while PETSc objects read it (some, such as the
+// multigrid levels, read it during the solve).
+struct OptionsScope {
+  explicit OptionsScope(PetscOptions o) { check(PetscOptionsPush(o), "PetscOptionsPush"); }
+  ~OptionsScope() { PetscOptionsPop(); }
+  OptionsScope(const OptionsScope&) = delete;
+  OptionsScope& operator=(const OptionsScope&) = delete;
+};
+
 class PetscSolver final : public LinearSolver {
  public:
-  PetscSolver(const std::string& options, bool serial) : comm_(serial ? PETSC_COMM_SELF : PETSC_COMM_WORLD) {
-    ensure_petsc();
+  PetscSolver(const std::string& options, bool serial) {
+    ensure_petsc();  // before PETSC_COMM_WORLD is read: PetscInitialize sets it
+    comm_ = serial ? PETSC_COMM_SELF : PETSC_COMM_WORLD;
     // The solver's own options database, so that two solvers in one process do not share options.
     check(PetscOptionsCreate(&options_), "PetscOptionsCreate");
     if (!options.empty()) check(PetscOptionsInsertString(options_, options.c_str()), "reading the options");
+    const OptionsScope scope(options_);
+    check(KSPCreate(comm_, &ksp_), "KSPCreate");
+    check(KSPSetType(ksp_, KSPCG), "KSPSetType");
+    PC pc = nullptr;
+    check(KSPGetPC(ksp_, &pc), "KSPGetPC");
+    check(PCSetType(pc, PCHYPRE), "PCSetType");  // BoomerAMG: 1.7 times faster than GAMG here (docs/performance.md)
+    check(KSPSetTolerances(ksp_, 1e-10, 1e-50, PETSC_DEFAULT, 10000), "KSPSetTolerances");
+    // The tolerance applies to the true residual, |b - A p| / |b|, as CHOLMOD's figure does.
+    check(KSPSetNormType(ksp_, KSP_NORM_UNPRECONDITIONED), "KSPSetNormType");
+    check(KSPSetInitialGuessNonzero(ksp_, PETSC_TRUE), "KSPSetInitialGuessNonzero");
+    check(KSPSetFromOptions(ksp_), "KSPSetFromOptions");
   }
   ~PetscSolver() override {
-    destroy();
+    destroy_grid();
+    KSPDestroy(&ksp_);
     PetscOptionsDestroy(&options_);
   }
   PetscSolver(const PetscSolver&) = delete;
@@ -36,7 +58,6 @@ class PetscSolver final : public LinearSolver {
 
   [[nodiscard]] std::string_view name() const override { return "petsc"; }
   [[nodiscard]] std::string describe() const override {
-    if (!ksp_) return "PETSc KSP (not yet set up)";
     KSPType kt = nullptr;
     PCType pt = nullptr;
     PC pc = nullptr;
@@ -52,14 +73,35 @@ class PetscSolver final : public LinearSolver {
   }
 
   SolveReport solve(const PoissonSystem& s, std::vector<double>& p) override {
-    // PETSc objects read the options in force when they are set up, some of them (the multigrid
-    // levels) during the solve: this solver's options are the default database throughout.
-    struct Scope {
-      explicit Scope(PetscOptions o) { check(PetscOptionsPush(o), "PetscOptionsPush"); }
-      ~Scope() { PetscOptionsPop(); }
-    } scope(options_);
+    const OptionsScope scope(options_);
     const Grid& g = s.grid;
-    if (!da_ || g.nx != grid_.nx || g.nz != grid_.nz || g.periodic_x != grid_.periodic_x) set_up(g);
+    if (!da_ || g.nx != grid_.nx || g.nz != grid_.nz || g.periodic_x != grid_.periodic_x) set_up_grid(g);
+    assemble(s, p);
+    check(KSPSetOperators(ksp_, A_, A_), "KSPSetOperators");
+    check(KSPSolve(ksp_, b_, x_), "KSPSolve");
+    KSPConvergedReason reason;
+    check(KSPGetConvergedReason(ksp_, &reason), "KSPGetConvergedReason");
+    if (reason < 0)
+      throw std::runtime_error("petsc: the pressure solve diverged (KSPConvergedReason " + std::to_string(reason) +
+                               "); try other -ksp_type / -pc_type options");
+    PetscInt its = 0;
+    check(KSPGetIterationNumber(ksp_, &its), "KSPGetIterationNumber");
+    // Global (PETSc) order -> natural order -> every rank.
+    check(DMDAGlobalToNaturalBegin(da_, x_, INSERT_VALUES, natural_), "DMDAGlobalToNaturalBegin");
+    check(DMDAGlobalToNaturalEnd(da_, x_, INSERT_VALUES, natural_), "DMDAGlobalToNaturalEnd");
+    check(VecScatterBegin(to_all_, natural_, all_, INSERT_VALUES, SCATTER_FORWARD), "VecScatterBegin");
+    check(VecScatterEnd(to_all_, natural_, all_, INSERT_VALUES, SCATTER_FORWARD), "VecScatterEnd");
+    const PetscScalar* a = nullptr;
+    check(VecGetArrayRead(all_, &a), "VecGetArrayRead");
+    p.assign(a, a + g.cells());
+    check(VecRestoreArrayRead(all_, &a), "VecRestoreArrayRead");
+    return {static_cast<int>(its), relative_residual(s, p)};
+  }
+
+ private:
+  // The rows this rank owns into A_, b_ and the initial guess x_ (p, when it fits the grid).
+  void assemble(const PoissonSystem& s, const std::vector<double>& p) {
+    const Grid& g = s.grid;
     check(MatZeroEntries(A_), "MatZeroEntries");
     PetscInt xs, ys, xm, ym;
     check(DMDAGetCorners(da_, &xs, &ys, nullptr, &xm, &ym, nullptr), "DMDAGetCorners");
@@ -97,30 +139,10 @@ class PetscSolver final : public LinearSolver {
     check(DMDAVecRestoreArray(da_, x_, &x), "DMDAVecRestoreArray");
     check(MatAssemblyBegin(A_, MAT_FINAL_ASSEMBLY), "MatAssemblyBegin");
     check(MatAssemblyEnd(A_, MAT_FINAL_ASSEMBLY), "MatAssemblyEnd");
-    check(KSPSetOperators(ksp_, A_, A_), "KSPSetOperators");
-    check(KSPSolve(ksp_, b_, x_), "KSPSolve");
-    KSPConvergedReason reason;
-    check(KSPGetConvergedReason(ksp_, &reason), "KSPGetConvergedReason");
-    if (reason < 0)
-      throw std::runtime_error("petsc: the pressure solve diverged (KSPConvergedReason " + std::to_string(reason) +
-                               "); try other -ksp_type / -pc_type options");
-    PetscInt its = 0;
-    check(KSPGetIterationNumber(ksp_, &its), "KSPGetIterationNumber");
-    // Global (PETSc) order -> natural order -> every rank.
-    check(DMDAGlobalToNaturalBegin(da_, x_, INSERT_VALUES, natural_), "DMDAGlobalToNaturalBegin");
-    check(DMDAGlobalToNaturalEnd(da_, x_, INSERT_VALUES, natural_), "DMDAGlobalToNaturalEnd");
-    check(VecScatterBegin(to_all_, natural_, all_, INSERT_VALUES, SCATTER_FORWARD), "VecScatterBegin");
-    check(VecScatterEnd(to_all_, natural_, all_, INSERT_VALUES, SCATTER_FORWARD), "VecScatterEnd");
-    const PetscScalar* a = nullptr;
-    check(VecGetArrayRead(all_, &a), "VecGetArrayRead");
-    p.assign(a, a + g.cells());
-    check(VecRestoreArrayRead(all_, &a), "VecRestoreArrayRead");
-    return {static_cast<int>(its), relative_residual(s, p)};
   }
 
- private:
-  void set_up(const Grid& g) {
-    destroy();
+  void set_up_grid(const Grid& g) {
+    destroy_grid();
     grid_ = g;
     check(DMDACreate2d(comm_, g.periodic_x ? DM_BOUNDARY_PERIODIC : DM_BOUNDARY_NONE, DM_BOUNDARY_NONE,
                        DMDA_STENCIL_STAR, g.nx, g.nz, PETSC_DECIDE, PETSC_DECIDE, 1, 1, nullptr, nullptr, &da_),
@@ -132,20 +154,9 @@ class PetscSolver final : public LinearSolver {
     check(VecDuplicate(b_, &x_), "VecDuplicate");
     check(DMDACreateNaturalVector(da_, &natural_), "DMDACreateNaturalVector");
     check(VecScatterCreateToAll(natural_, &to_all_, &all_), "VecScatterCreateToAll");
-    check(KSPCreate(comm_, &ksp_), "KSPCreate");
-    check(KSPSetType(ksp_, KSPCG), "KSPSetType");
-    PC pc = nullptr;
-    check(KSPGetPC(ksp_, &pc), "KSPGetPC");
-    check(PCSetType(pc, PCGAMG), "PCSetType");
-    check(KSPSetTolerances(ksp_, 1e-10, 1e-50, PETSC_DEFAULT, 10000), "KSPSetTolerances");
-    // The tolerance applies to the true residual, |b - A p| / |b|, as CHOLMOD's figure does.
-    check(KSPSetNormType(ksp_, KSP_NORM_UNPRECONDITIONED), "KSPSetNormType");
-    check(KSPSetInitialGuessNonzero(ksp_, PETSC_TRUE), "KSPSetInitialGuessNonzero");
-    check(KSPSetFromOptions(ksp_), "KSPSetFromOptions");
   }
-  void destroy() {
+  void destroy_grid() {
     if (!da_) return;
-    KSPDestroy(&ksp_);
     VecScatterDestroy(&to_all_);
     VecDestroy(&all_);
     VecDestroy(&natural_);
@@ -155,14 +166,14 @@ class PetscSolver final : public LinearSolver {
     DMDestroy(&da_);
   }
 
-  MPI_Comm comm_;
+  MPI_Comm comm_ = MPI_COMM_NULL;
   PetscOptions options_ = nullptr;
+  KSP ksp_ = nullptr;
   Grid grid_;
   DM da_ = nullptr;
   Mat A_ = nullptr;
   Vec b_ = nullptr, x_ = nullptr, natural_ = nullptr, all_ = nullptr;
   VecScatter to_all_ = nullptr;
-  KSP ksp_ = nullptr;
 };
 
 }  // namespace

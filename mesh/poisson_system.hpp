@@ -12,6 +12,9 @@ namespace gs::mesh {
 struct PoissonSystem {
   Grid grid;
   std::vector<double> diag, east, north, rhs;
+  // 1 for the unknowns that are solved for; 0 for the rows that stand alone (no coupling:
+  // diag p = rhs), such as the air and solid cells of the projection. A solver may drop those.
+  std::vector<unsigned char> active;
 
   void reset(const Grid& g) {
     grid = g;
@@ -20,6 +23,7 @@ struct PoissonSystem {
     east.assign(n, 0.0);
     north.assign(n, 0.0);
     rhs.assign(n, 0.0);
+    active.assign(n, 0);
   }
   // A p at cell c (for residuals and tests).
   [[nodiscard]] double apply(const std::vector<double>& p, int i, int k) const {

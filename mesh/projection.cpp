@@ -45,7 +45,16 @@ void Projection::classify() {
   pinned_ = first;
 }
 
+bool Projection::away_from_air(int i, int k) const {
+  // The transfers reach 1.5 cells: a cell's fill counts the particles of its 3 x 3 block.
+  for (int dk = -1; dk <= 1; ++dk)
+    for (int di = -1; di <= 1; ++di)
+      if (across(i, k, di, dk).type == CellType::Air) return false;
+  return true;
+}
+
 const PoissonSystem& Projection::assemble(const ParticleView& v, double dt, const ProjectionParameters& params) {
+  particles_ = v;
   transfer_.bin(grid_, v.x, v.z, v.scale);
   MeshFields& f = f_;  // reused from step to step: no allocation once sized
   transfer_.spread(Staggering::Centre, v.fluid_volume, f.fill);
@@ -54,15 +63,23 @@ const PoissonSystem& Projection::assemble(const ParticleView& v, double dt, cons
   // (smooth): the pair is adjoint, so the correction cannot amplify particle-scale velocity modes.
   transfer_.mean(Staggering::XFace, v.fluid_volume, v.u, f.ux);
   transfer_.mean(Staggering::ZFace, v.fluid_volume, v.w, f.uz);
-  transfer_.fit(Staggering::XFace, v.fluid_volume, v.phi, f.phix);
-  transfer_.fit(Staggering::ZFace, v.fluid_volume, v.phi, f.phiz);
-  transfer_.fit(Staggering::XFace, v.fluid_volume, v.drag, f.kx);
-  transfer_.fit(Staggering::ZFace, v.fluid_volume, v.drag, f.kz);
+  // Porosity and drag: linear-exact fits in a porous medium, clear water (1 and 0) without one.
+  auto fit_or = [&](Staggering s, std::span<const double> q, double clear, std::vector<double>& out) {
+    if (q.empty())
+      out.assign(grid_.nodes(s), clear);
+    else
+      transfer_.fit(s, v.fluid_volume, q, out);
+  };
+  fit_or(Staggering::XFace, v.phi, 1.0, f.phix);
+  fit_or(Staggering::ZFace, v.phi, 1.0, f.phiz);
+  fit_or(Staggering::XFace, v.drag, 0.0, f.kx);
+  fit_or(Staggering::ZFace, v.drag, 0.0, f.kz);
   return build_system(dt, params);
 }
 
 const PoissonSystem& Projection::assemble(MeshFields fields, double dt, const ProjectionParameters& params) {
   f_ = std::move(fields);
+  particles_.reset();
   return build_system(dt, params);
 }
 
@@ -93,6 +110,7 @@ const PoissonSystem& Projection::build_system(double dt, const ProjectionParamet
         system_.diag[c] = 1.0;
         continue;
       }
+      system_.active[c] = 1;
       // The four faces: east, west, north, south; their node, beta, outward flux sign.
       const std::size_t fe = grid_.node(Staggering::XFace, grid_.periodic_x ? grid_.column(i + 1) : i + 1, k),
                         fw = grid_.node(Staggering::XFace, i, k), fn = grid_.node(Staggering::ZFace, i, k + 1),
@@ -107,14 +125,12 @@ const PoissonSystem& Projection::build_system(double dt, const ProjectionParamet
                              {0, 1, betaz_[fn], f_.phiz[fn], f_.uz[fn], 1.0, &system_.north[c]},
                              {0, -1, betaz_[fs], f_.phiz[fs], f_.uz[fs], -1.0, nullptr}};
       double div = 0.0, phi_c = 0.0;
-      bool full = true;
       for (const Face& f : faces) {
         const Across n = across(i, k, f.di, f.dk);
         phi_c += 0.25 * f.phi;
         if (n.type == CellType::Solid) continue;  // no flux through a wall
         div += f.sign * f.phi * f.u * inv_dx;
         if (n.type == CellType::Air) {
-          full = false;
           system_.diag[c] += f.beta * inv_dx2 / theta(c, n.cell);
           continue;
         }
@@ -122,7 +138,7 @@ const PoissonSystem& Projection::build_system(double dt, const ProjectionParamet
         if (f.coupling && n.cell != pinned_) *f.coupling = f.beta * inv_dx2;
       }
       double rhs = -div / dt;
-      if (full && params_.volume_relaxation > 0.0)
+      if (params_.volume_relaxation > 0.0 && away_from_air(i, k))
         rhs += params_.volume_relaxation * phi_c * (f_.fill[c] + f_.wall_fill[c] - 1.0) / (dt * dt);
       system_.rhs[c] = rhs;
     }
@@ -157,16 +173,26 @@ void Projection::face_gradients() {
     for (int i = 0; i < grid_.nodes_x(Staggering::XFace); ++i) {
       const Across l = across(i, k, -1, 0), r = across(i - 1, k, 1, 0);
       const std::size_t f = grid_.node(Staggering::XFace, i, k);
-      gx_[f] = gradient(l.cell, l.type, r.cell, r.type, f_.ux[f], f_.kx[f]);
+      gx_[f] = gradient(l.cell, l.type, r.cell, r.type, wall_velocity(Staggering::XFace, i, k, l.type, r.type), f_.kx[f]);
     }
   for (int k = 0; k <= grid_.nz; ++k)
     for (int i = 0; i < grid_.nx; ++i) {
       const Across l = across(i, k, 0, -1), r = across(i, k - 1, 0, 1);
       const std::size_t f = grid_.node(Staggering::ZFace, i, k);
-      gz_[f] = gradient(l.cell, l.type, r.cell, r.type, f_.uz[f], f_.kz[f]);
+      gz_[f] = gradient(l.cell, l.type, r.cell, r.type, wall_velocity(Staggering::ZFace, i, k, l.type, r.type), f_.kz[f]);
     }
   extrapolate_gradient(Staggering::XFace, gx_);
   extrapolate_gradient(Staggering::ZFace, gz_);
+}
+
+double Projection::wall_velocity(Staggering s, int i, int k, CellType l, CellType r) const {
+  const std::vector<double>& mean = s == Staggering::XFace ? f_.ux : f_.uz;
+  const std::size_t f = grid_.node(s, i, k);
+  if (l != CellType::Solid && r != CellType::Solid) return mean[f];  // not a wall face: unused
+  // The weighted mean leans towards the particles' side, where the flow may run away from the wall;
+  // the linear fit gives the velocity at the wall face itself.
+  if (!particles_) return mean[f];
+  return transfer_.fit_node(s, i, k, particles_->fluid_volume, s == Staggering::XFace ? particles_->u : particles_->w);
 }
 
 void Projection::extrapolate_gradient(Staggering s, std::vector<double>& g) {

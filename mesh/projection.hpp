@@ -8,7 +8,8 @@
 //   beta = phi / (rho (1 + dt K)),
 // where eps = fill - 1 is the cell's volume excess (particle volumes over cell area, less one) and
 // gamma the volume relaxation that stops the volume from drifting (a density-invariant correction,
-// applied only where the cell and its four neighbours are full of fluid or wall).
+// applied only where no air cell is within reach of the transfers, whose fill near the surface also
+// measures how far the surface is).
 //
 // Cells are solid (wall particles fill at least half of it), fluid or air, by the level set
 // psi = fluid fill + wall fill - 1/2 of the cells that are not solid (fluid where psi >= 0). Faces:
@@ -21,6 +22,7 @@
 // Outside the grid is air above its top and solid elsewhere. A system with no free surface has its
 // first fluid cell pinned to p = 0.
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -37,8 +39,8 @@ struct ParticleView {
   std::span<const double> u, w;          // predicted intrinsic velocity u*
   std::span<const double> fluid_volume;  // m / (rho0 phi) for fluid particles, 0 for the others
   std::span<const double> wall_volume;   // m / rho0 for wall particles, 0 for the others
-  std::span<const double> phi;           // porosity
-  std::span<const double> drag;          // drag rate K (1/s), 0 in clear water
+  std::span<const double> phi;           // porosity (empty: clear water, 1)
+  std::span<const double> drag;          // drag rate K (1/s) (empty: none)
   std::span<const double> scale;         // support scale of the transfers (empty: 1)
 };
 
@@ -64,6 +66,7 @@ class Projection {
   // The same from fields already on the mesh (the particle version's second half; tests).
   const PoissonSystem& assemble(MeshFields fields, double dt, const ProjectionParameters& params);
   // Takes the solution of the system: face gradients and the pressure extended into air and solid cells.
+  // The particles of assemble() must still be there.
   void set_pressure(const std::vector<double>& p);
 
   // After set_pressure: grad p (bilinear from the faces) and p (bilinear from the extended centres).
@@ -92,14 +95,20 @@ class Projection {
   [[nodiscard]] double theta(std::size_t c, long n) const;
   const PoissonSystem& build_system(double dt, const ProjectionParameters& params);
   void classify();
+  // No air cell in the 3 x 3 block around (i, k): the fill there measures compression only.
+  [[nodiscard]] bool away_from_air(int i, int k) const;
   void face_gradients();
   void extrapolate_gradient(Staggering s, std::vector<double>& g);
+  // The predicted normal velocity at face (i, k) between cells of types l and r, as the wall's stop
+  // gradient uses it.
+  [[nodiscard]] double wall_velocity(Staggering s, int i, int k, CellType l, CellType r) const;
   void extend_pressure();
 
   Grid grid_;
   ParticleTransfer transfer_;
   ProjectionParameters params_;
   double dt_ = 0.0;
+  std::optional<ParticleView> particles_;  // of the last assemble, while its spans are valid
   MeshFields f_;
   std::vector<double> psi_;
   std::vector<CellType> type_;

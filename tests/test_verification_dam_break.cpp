@@ -1,5 +1,5 @@
 // 2D dam break of a column a wide and 2a high (cases/dam_break.toml at a/l0 = 20) against
-// Martin & Moyce (1952), Tables 2 and 6.
+// Martin & Moyce (1952), Tables 2 and 6, with both pressure schemes.
 //
 // The SPH surge front leads the experiment: by up to 20 % around T = 1.2 and by 6 to 11 % for
 // T > 2, whatever the kernel, h/l0, c0 or viscosity (docs/verification.md lists the runs). Other
@@ -26,12 +26,11 @@ struct History {
   std::size_t escaped = 0;  // fluid particles found outside the tank walls
 };
 
-const History& history() {
-  static const History h = [] {
-    History r;
-    gs::testing::run_case(
-        "dam_break.toml",
-        {"numerics.particle_spacing=0.0028575", "numerics.end_time=0.19", "output.diagnostics_interval=0.001"},
+History run(const std::string& scheme) {
+  History r;
+  gs::testing::run_case("dam_break.toml",
+                        {"numerics.scheme=\"" + scheme + "\"", "numerics.particle_spacing=0.0028575",
+                         "numerics.end_time=0.19", "output.diagnostics_interval=0.001"},
         [&](const gs::SimState& s) {
           const auto f = gs::dam_break_front(s);
           r.t.push_back(s.time);
@@ -48,32 +47,44 @@ const History& history() {
           for (std::size_t i = 0; i < ps.size(); ++i)
             if (ps.kind[i] == gs::Kind::Fluid && (ps.x[i] < 0.0 || ps.x[i] > 5 * a || ps.z[i] < 0.0)) ++r.escaped;
         });
-    return r;
-  }();
+  return r;
+}
+
+const History& wcsph() {
+  static const History h = run("wcsph");
   return h;
 }
 
-}  // namespace
+const History& isph() {
+  static const History h = run("isph");
+  return h;
+}
 
-TEST(VerificationDamBreak, SurgeFrontFollowsMartinMoyce) {
-  const auto& h = history();
+// Largest |error| of the front against Table 2 before and from T = 2.3.
+struct FrontErrors {
+  double early = 0.0, late = 0.0;
+};
+
+FrontErrors front_errors(const History& h, const char* scheme) {
   const auto mm = gs::testing::read_reference("martin_moyce_1952_table2_front_n2eq2_a2p25in.csv");
   std::vector<double> T, Z;
   for (std::size_t i = 0; i < h.t.size(); ++i) {
     T.push_back(h.t[i] * std::sqrt(2.0 * g / a));
     Z.push_back(h.front[i] / a);
   }
-  ASSERT_GT(T.back(), mm[0].back()) << "the run must cover the table";
+  EXPECT_GT(T.back(), mm[0].back()) << "the run must cover the table";
+  FrontErrors e;
   for (std::size_t k = 1; k < mm[0].size(); ++k) {
     const double Tm = mm[0][k], Zm = mm[1][k], Zs = gs::testing::interpolate(T, Z, Tm);
     const double err = Zs / Zm - 1.0;
-    std::printf("front: T = %.2f  Z_MM = %.2f  Z_SPH = %.3f  (%+.1f %%)\n", Tm, Zm, Zs, 100 * err);
-    EXPECT_LT(std::abs(err), Tm >= 2.3 ? 0.10 : 0.20) << "T = " << Tm;
+    std::printf("%s front: T = %.2f  Z_MM = %.2f  Z_SPH = %.3f  (%+.1f %%)\n", scheme, Tm, Zm, Zs, 100 * err);
+    (Tm >= 2.3 ? e.late : e.early) = std::max(Tm >= 2.3 ? e.late : e.early, std::abs(err));
   }
+  return e;
 }
 
-TEST(VerificationDamBreak, ColumnHeightFollowsMartinMoyce) {
-  const auto& h = history();
+// Largest |error| of the residual column height against Table 6 while the column drains.
+double height_error(const History& h, const char* scheme) {
   const auto mm = gs::testing::read_reference("martin_moyce_1952_table6_column_height_n2eq2_a2p25in.csv");
   std::vector<double> tau, H;
   for (std::size_t i = 0; i < h.t.size(); ++i) {
@@ -81,19 +92,50 @@ TEST(VerificationDamBreak, ColumnHeightFollowsMartinMoyce) {
     H.push_back(h.height[i] / (2 * a));
   }
   int checked = 0;
+  double worst = 0.0;
   for (std::size_t k = 1; k < mm[0].size() && mm[0][k] <= 2.45; ++k) {
     const double tm = mm[0][k], Hm = mm[1][k], Hs = gs::testing::interpolate(tau, H, tm);
-    std::printf("column: tau = %.2f  H_MM = %.2f  H_SPH = %.3f  (%+.1f %%)\n", tm, Hm, Hs, 100 * (Hs / Hm - 1));
-    EXPECT_NEAR(Hs / Hm, 1.0, 0.10) << "tau = " << tm;
+    std::printf("%s column: tau = %.2f  H_MM = %.2f  H_SPH = %.3f  (%+.1f %%)\n", scheme, tm, Hm, Hs,
+                100 * (Hs / Hm - 1));
+    worst = std::max(worst, std::abs(Hs / Hm - 1.0));
     ++checked;
   }
   EXPECT_EQ(checked, 11);
+  return worst;
 }
+
+}  // namespace
+
+TEST(VerificationDamBreak, SurgeFrontFollowsMartinMoyce) {
+  const FrontErrors e = front_errors(wcsph(), "wcsph");
+  EXPECT_LT(e.early, 0.20);
+  EXPECT_LT(e.late, 0.10);
+}
+
+TEST(VerificationDamBreak, ColumnHeightFollowsMartinMoyce) { EXPECT_LT(height_error(wcsph(), "wcsph"), 0.10); }
 
 // Sum of fluid mass over the run; with no inflow or outflow nothing may be created or lost.
 TEST(VerificationDamBreak, FluidMassConservedToRoundOff) {
-  EXPECT_EQ(history().count, history().count0);
-  EXPECT_LT(history().mass_drift, 1e-13);
+  EXPECT_EQ(wcsph().count, wcsph().count0);
+  EXPECT_LT(wcsph().mass_drift, 1e-13);
 }
 
-TEST(VerificationDamBreak, NoFluidParticleLeavesTheTank) { EXPECT_EQ(history().escaped, 0u); }
+TEST(VerificationDamBreak, NoFluidParticleLeavesTheTank) { EXPECT_EQ(wcsph().escaped, 0u); }
+
+// The incompressible scheme on the same dam break. Its front leads Martin & Moyce by 1 to 2 % more
+// than WCSPH's (up to 10.9 % after T = 2.3 here; at a/l0 = 40 WCSPH's too exceeds 10 %, with 10.9 %
+// at T = 3.33): it is held to 12 % there (docs/verification.md).
+TEST(VerificationIsphDamBreak, SurgeFrontFollowsMartinMoyce) {
+  const FrontErrors e = front_errors(isph(), "isph");
+  EXPECT_LT(e.early, 0.20);
+  EXPECT_LT(e.late, 0.12);
+}
+
+TEST(VerificationIsphDamBreak, ColumnHeightFollowsMartinMoyce) { EXPECT_LT(height_error(isph(), "isph"), 0.10); }
+
+TEST(VerificationIsphDamBreak, FluidMassConservedToRoundOff) {
+  EXPECT_EQ(isph().count, isph().count0);
+  EXPECT_LT(isph().mass_drift, 1e-13);
+}
+
+TEST(VerificationIsphDamBreak, NoFluidParticleLeavesTheTank) { EXPECT_EQ(isph().escaped, 0u); }

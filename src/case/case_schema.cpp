@@ -202,14 +202,15 @@ void isph_section(config::Schema& s) {
   s.string("isph.linear_solver", "cholmod", {"cholmod", "petsc"},
            "cholmod: SuiteSparse's sparse Cholesky (direct); petsc: PETSc KSP on a DMDA, also under mpirun");
   s.string("isph.petsc_options", "", {},
-           "PETSc options database entries for the solve (default -ksp_type cg -pc_type gamg -ksp_rtol 1e-10), "
-           "e.g. \"-pc_type hypre -ksp_rtol 1e-8\"");
+           "PETSc options database entries for the solve (default -ksp_type cg -pc_type hypre -ksp_rtol 1e-10), "
+           "e.g. \"-pc_type gamg -ksp_rtol 1e-8\"");
   s.real("isph.mesh_spacing", 0.0, "m", "side of the mesh cells; 0: the particle spacing l0", Range{}.at_least(0));
   s.real("isph.mesh_headroom", 0.0, "m",
          "mesh above the highest particle of the start; fluid above the mesh falls freely", Range{}.at_least(0));
-  s.real("isph.volume_relaxation", 0.05, "-",
-         "fraction gamma of a cell's volume excess that the projection removes per step (stops volume drift)",
-         Range{}.at_least(0).at_most(1));
+  s.real("isph.volume_relaxation_time", 0.5, "s",
+         "time over which the projection removes a cell's volume excess (stops volume drift; a fraction dt / "
+         "time per step); 0: off",
+         Range{}.at_least(0));
 }
 
 void output_section(config::Schema& s) {

@@ -143,7 +143,7 @@ std::unique_ptr<PressureScheme> make_scheme(const config::CaseFile& c, double re
     p.petsc_options = c.string("isph.petsc_options");
     p.mesh_spacing = c.real("isph.mesh_spacing");
     p.mesh_headroom = c.real("isph.mesh_headroom");
-    p.volume_relaxation = c.real("isph.volume_relaxation");
+    p.volume_relaxation_time = c.real("isph.volume_relaxation_time");
     return std::make_unique<isph::IsphScheme>(p);
   }
   wcsph::Parameters p;

@@ -1,0 +1,104 @@
+// Still water in a tank with the incompressible scheme (cases/still_water.toml, scheme = "isph",
+// l0 = 10 mm): over 10,000 steps the pressure stays hydrostatic particle by particle and the water
+// level stays put. WCSPH's figure on the same tank is printed beside it.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "analysis/water_level.hpp"
+#include "case_runner.hpp"
+
+namespace {
+
+constexpr double L = 0.4, g = 9.81, rho0 = 1000.0, l0 = 0.01;
+
+struct PressureFigures {
+  double rms = 0.0;        // RMS of p - rho g d over the fluid particles, over rho g H
+  double worst = 0.0;      // largest |p / (rho g d) - 1| over particles deeper than l0
+  double worst_depth = 0.0;
+};
+
+// d below the mean water level, the fluid's volume over the tank's width above its bottom; both
+// are l0/2 inside the wall particles (the first row and column of fluid sit l0 from them).
+double mean_level(const gs::SimState& s) {
+  double volume = 0.0;
+  for (std::size_t i = 0; i < s.particles.size(); ++i)
+    if (s.particles.kind[i] == gs::Kind::Fluid) volume += s.particles.m[i] / rho0;
+  return 0.5 * l0 + volume / (L - l0);
+}
+
+PressureFigures pressure_figures(const gs::SimState& s) {
+  const auto& ps = s.particles;
+  const double level = mean_level(s);
+  PressureFigures f;
+  double sum2 = 0.0;
+  int n = 0;
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    if (ps.kind[i] != gs::Kind::Fluid) continue;
+    const double d = level - ps.z[i], hydro = rho0 * g * d;
+    sum2 += (ps.p[i] - hydro) * (ps.p[i] - hydro);
+    ++n;
+    if (d > l0 && std::abs(ps.p[i] / hydro - 1.0) > f.worst) {
+      f.worst = std::abs(ps.p[i] / hydro - 1.0);
+      f.worst_depth = d;
+    }
+  }
+  f.rms = std::sqrt(sum2 / n) / (rho0 * g * level);
+  return f;
+}
+
+struct TankRun {
+  PressureFigures end;
+  double worst_rms = 0.0;  // largest RMS figure after the first second
+  double level0 = 0.0, level_min = 1e9, level_max = -1e9;
+  std::uint64_t steps = 0;
+};
+
+TankRun run(const std::string& scheme, const std::string& end_time) {
+  TankRun r;
+  const auto c = gs::testing::run_case(
+      "still_water.toml",
+      {"numerics.scheme=\"" + scheme + "\"", "numerics.particle_spacing=0.01", "numerics.end_time=" + end_time,
+       "output.diagnostics_interval=0.5"},
+      [&](const gs::SimState& s) {
+        const double level = gs::water_level(s, 0.5 * L, 0.0);
+        if (s.step == 0) r.level0 = level;
+        r.level_min = std::min(r.level_min, level);
+        r.level_max = std::max(r.level_max, level);
+        if (s.time >= 1.0) r.worst_rms = std::max(r.worst_rms, pressure_figures(s).rms);
+        r.end = pressure_figures(s);
+        r.steps = s.step;
+      });
+  return r;
+}
+
+const TankRun& isph() {
+  static const TankRun r = run("isph", "88");
+  return r;
+}
+
+}  // namespace
+
+TEST(VerificationIsphStillWater, RunsTenThousandSteps) { EXPECT_GE(isph().steps, 10000u); }
+
+TEST(VerificationIsphStillWater, PressureIsHydrostaticAtEveryParticle) {
+  const TankRun& r = isph();
+  const TankRun w = run("wcsph", "2");
+  std::printf("still water after %llu steps: RMS of p - rho g d over rho g H: isph %.3f %% (worst after 1 s %.3f %%), "
+              "wcsph %.3f %% (after 2 s, worst after 1 s %.3f %%)\n",
+              static_cast<unsigned long long>(r.steps), 100.0 * r.end.rms, 100.0 * r.worst_rms, 100.0 * w.end.rms,
+              100.0 * w.worst_rms);
+  std::printf("largest |p / (rho g d) - 1| below one spacing: isph %.3f %% at d = %.3f m, wcsph %.3f %% at d = %.3f m\n",
+              100.0 * r.end.worst, r.end.worst_depth, 100.0 * w.end.worst, w.end.worst_depth);
+  EXPECT_LT(r.end.worst, 0.01);
+  EXPECT_LT(r.worst_rms, 0.005);
+  EXPECT_LT(r.worst_rms, w.worst_rms);
+}
+
+TEST(VerificationIsphStillWater, WaterLevelStaysConstant) {
+  const TankRun& r = isph();
+  std::printf("still water level: %.5f m at the start, %.5f to %.5f m over the run\n", r.level0, r.level_min,
+              r.level_max);
+  EXPECT_LT((r.level_max - r.level0) / r.level0, 0.005);
+  EXPECT_LT((r.level0 - r.level_min) / r.level0, 0.005);
+}
