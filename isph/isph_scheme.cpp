@@ -140,8 +140,10 @@ StepInfo IsphScheme::advance(SimState& state) {
     const double c = dt / (rho0 * (1.0 + dt * drag_[i]));
     ps.u[i] = us_[i] - c * proj.grad_x(x, z);
     ps.w[i] = ws_[i] - c * proj.grad_z(x, z);
-    ps.x[i] = state.domain.wrap_x(x + dt * ps.u[i]);
-    ps.z[i] = z + dt * ps.w[i];
+    double xn = x + dt * ps.u[i], zn = z + dt * ps.w[i];
+    proj.keep_out_of_walls(x, z, xn, zn, ps.u[i], ps.w[i]);
+    ps.x[i] = state.domain.wrap_x(xn);
+    ps.z[i] = zn;
     const double s2 = ps.u[i] * ps.u[i] + ps.w[i] * ps.w[i];
     moved2 = std::max(moved2, s2);
     speed2 = std::max(speed2, s2);
@@ -161,15 +163,16 @@ StepInfo IsphScheme::advance(SimState& state) {
 std::string IsphScheme::summary() const {
   if (!projection_) return "isph (not initialised)";
   const mesh::Grid& g = projection_->grid();
-  return fmt::format("isph: projection on a {} x {} mesh of {:.4g} m cells, {}, volume relaxation over {:.3g} s", g.nx, g.nz,
-                     g.dx, solver_->describe(), params_.volume_relaxation_time);
+  return fmt::format("isph: projection on a {} x {} mesh of {:.4g} m cells, {}, volume relaxation over {:.3g} s", g.nx,
+                     g.nz, g.dx, solver_->describe(), params_.volume_relaxation_time);
 }
 
 std::string IsphScheme::summary_toml() const {
   if (!projection_) return "";
   const mesh::Grid& g = projection_->grid();
-  return fmt::format("mesh_cells = [{}, {}]\nmesh_spacing = {:.6g}\nlinear_solver = \"{}\"\nvolume_relaxation_time = {:.6g}",
-                     g.nx, g.nz, g.dx, solver_->name(), params_.volume_relaxation_time);
+  return fmt::format(
+      "mesh_cells = [{}, {}]\nmesh_spacing = {:.6g}\nlinear_solver = \"{}\"\nvolume_relaxation_time = {:.6g}", g.nx,
+      g.nz, g.dx, solver_->name(), params_.volume_relaxation_time);
 }
 
 void IsphScheme::snapshot_fields(const SimState& state, std::vector<io::ScalarField>& fields) {

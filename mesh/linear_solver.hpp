@@ -1,8 +1,8 @@
 #pragma once
 // The linear solvers of the pressure Poisson equation, chosen at run time:
 //   "petsc":   PETSc KSP on a distributed mesh (DMDA), configured through PETSc's options database
-//              (default -ksp_type cg -pc_type hypre (BoomerAMG), relative tolerance 1e-10 on the true residual; any option
-//              overrides it), so that the solve runs unchanged under mpirun;
+//              (default -ksp_type cg -pc_type hypre (BoomerAMG), relative tolerance 1e-10 on the true residual; any
+//              option overrides it), so that the solve runs unchanged under mpirun;
 //   "cholmod": SuiteSparse CHOLMOD's sparse Cholesky factorisation through Eigen, a direct solve of
 //              the active unknowns that keeps its symbolic analysis while they (and so the sparsity
 //              pattern) do not change.

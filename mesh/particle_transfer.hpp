@@ -38,8 +38,7 @@ class ParticleTransfer {
   void mean(Staggering s, std::span<const double> q, std::span<const double> f, std::vector<double>& out) const;
   void fit(Staggering s, std::span<const double> q, std::span<const double> f, std::vector<double>& out) const;
   // fit at one node.
-  [[nodiscard]] double fit_node(Staggering s, int i, int k, std::span<const double> q,
-                                std::span<const double> f) const;
+  [[nodiscard]] double fit_node(Staggering s, int i, int k, std::span<const double> q, std::span<const double> f) const;
   [[nodiscard]] double interpolate(Staggering s, const std::vector<double>& field, double x, double z) const;
   // The same with the B-spline weights of the transfers (the transpose of spread's weights; exact for
   // linear fields away from the grid's edges, renormalised at them).

@@ -31,6 +31,7 @@ void Projection::classify() {
     psi_[c] = f_.fill[c] + f_.wall_fill[c] - 0.5;
     type_[c] = f_.wall_fill[c] >= 0.5 ? CellType::Solid : (psi_[c] >= 0.0 ? CellType::Fluid : CellType::Air);
   }
+  fill_enclosed_voids();
   // A closed or fully periodic body of fluid fixes its pressure level at one cell.
   pinned_ = -1;
   long first = -1;
@@ -43,6 +44,43 @@ void Projection::classify() {
         if (across(i, k, di, dk).type == CellType::Air) return;
     }
   pinned_ = first;
+}
+
+void Projection::fill_enclosed_voids() {
+  // Connected regions of air cells (4-neighbours) that do not reach the top of the mesh and are at
+  // most max_void_cells large are gaps in a disordered particle lattice inside the fluid, which would
+  // act as spurious free surfaces (p = 0 inside the water for a step: pressure spikes at impacts).
+  // Larger enclosed regions are air entrapped by a plunging jet and stay free surfaces.
+  constexpr std::size_t max_void_cells = 4;
+  const std::size_t cells = grid_.cells();
+  std::vector<long>& region = region_;
+  std::vector<unsigned char>& seen = seen_;
+  seen.assign(cells, 0);
+  for (std::size_t start = 0; start < cells; ++start) {
+    if (type_[start] != CellType::Air || seen[start]) continue;
+    region.clear();
+    region.push_back(static_cast<long>(start));
+    seen[start] = 1;
+    bool open = false;
+    for (std::size_t next = 0; next < region.size(); ++next) {
+      const auto c = static_cast<std::size_t>(region[next]);
+      const int i = static_cast<int>(c % static_cast<std::size_t>(grid_.nx)),
+                k = static_cast<int>(c / static_cast<std::size_t>(grid_.nx));
+      for (const auto& [di, dk] : {std::pair{1, 0}, {-1, 0}, {0, 1}, {0, -1}}) {
+        const Across n = across(i, k, di, dk);
+        if (n.type != CellType::Air) continue;
+        if (n.cell < 0) {  // above the mesh
+          open = true;
+          continue;
+        }
+        if (seen[static_cast<std::size_t>(n.cell)]) continue;
+        seen[static_cast<std::size_t>(n.cell)] = 1;
+        region.push_back(n.cell);
+      }
+    }
+    if (!open && region.size() <= max_void_cells)
+      for (const long c : region) type_[static_cast<std::size_t>(c)] = CellType::Fluid;
+  }
 }
 
 bool Projection::away_from_air(int i, int k) const {
@@ -173,13 +211,15 @@ void Projection::face_gradients() {
     for (int i = 0; i < grid_.nodes_x(Staggering::XFace); ++i) {
       const Across l = across(i, k, -1, 0), r = across(i - 1, k, 1, 0);
       const std::size_t f = grid_.node(Staggering::XFace, i, k);
-      gx_[f] = gradient(l.cell, l.type, r.cell, r.type, wall_velocity(Staggering::XFace, i, k, l.type, r.type), f_.kx[f]);
+      gx_[f] =
+          gradient(l.cell, l.type, r.cell, r.type, wall_velocity(Staggering::XFace, i, k, l.type, r.type), f_.kx[f]);
     }
   for (int k = 0; k <= grid_.nz; ++k)
     for (int i = 0; i < grid_.nx; ++i) {
       const Across l = across(i, k, 0, -1), r = across(i, k - 1, 0, 1);
       const std::size_t f = grid_.node(Staggering::ZFace, i, k);
-      gz_[f] = gradient(l.cell, l.type, r.cell, r.type, wall_velocity(Staggering::ZFace, i, k, l.type, r.type), f_.kz[f]);
+      gz_[f] =
+          gradient(l.cell, l.type, r.cell, r.type, wall_velocity(Staggering::ZFace, i, k, l.type, r.type), f_.kz[f]);
     }
   extrapolate_gradient(Staggering::XFace, gx_);
   extrapolate_gradient(Staggering::ZFace, gz_);
@@ -223,6 +263,15 @@ void Projection::extrapolate_gradient(Staggering s, std::vector<double>& g) {
   g.swap(scratch_);
 }
 
+double Projection::face_gradient(int i, int k, int di, int dk) const {
+  // The face between cell (i, k) and its neighbour (i + di, k + dk).
+  if (di != 0) {
+    const int col = grid_.periodic_x ? grid_.column(i + std::max(di, 0)) : i + std::max(di, 0);
+    return gx_[grid_.node(Staggering::XFace, col, k)];
+  }
+  return gz_[grid_.node(Staggering::ZFace, i, k + std::max(dk, 0))];
+}
+
 void Projection::extend_pressure() {
   p_ext_.assign(grid_.cells(), 0.0);
   for (int k = 0; k < grid_.nz; ++k)
@@ -232,21 +281,51 @@ void Projection::extend_pressure() {
         p_ext_[c] = p_[c];
         continue;
       }
-      // From each fluid neighbour n along the face gradient g: p_c = p_n + g (x_c - x_n).
+      // From each fluid neighbour n: p_c = p_n + g (x_c - x_n). Into air, g is the ghost-fluid
+      // gradient of their face. Into a wall, it is the fluid's gradient one face further in (the
+      // gradient of the wall face itself also stops the flow there, an impulse at an impact).
       double sum = 0.0;
       int count = 0;
-      auto from = [&](const Across& n, double g, double step) {
-        if (n.type != CellType::Fluid) return;
+      for (const auto& [di, dk] : {std::pair{1, 0}, {-1, 0}, {0, 1}, {0, -1}}) {
+        const Across n = across(i, k, di, dk);
+        if (n.type != CellType::Fluid) continue;
+        double g = 0.0;
+        if (type_[c] == CellType::Air)
+          g = face_gradient(i, k, di, dk);
+        else if (across(i + di, k + dk, di, dk).type == CellType::Fluid)
+          g = face_gradient(i + di, k + dk, di, dk);
+        const double step = -(di + dk) * grid_.dx;  // x_c - x_n along the face's axis
         sum += p_[static_cast<std::size_t>(n.cell)] + g * step;
         ++count;
-      };
-      const int fe = grid_.periodic_x ? grid_.column(i + 1) : i + 1;
-      from(across(i, k, 1, 0), gx_[grid_.node(Staggering::XFace, fe, k)], -grid_.dx);
-      from(across(i, k, -1, 0), gx_[grid_.node(Staggering::XFace, i, k)], grid_.dx);
-      from(across(i, k, 0, 1), gz_[grid_.node(Staggering::ZFace, i, k + 1)], -grid_.dx);
-      from(across(i, k, 0, -1), gz_[grid_.node(Staggering::ZFace, i, k)], grid_.dx);
+      }
       if (count > 0) p_ext_[c] = sum / count;
     }
+}
+
+CellType Projection::type_at(double x, double z) const {
+  const double fx = std::floor((x - grid_.x0) / grid_.dx), fz = std::floor((z - grid_.z0) / grid_.dx);
+  if (!(fz < grid_.nz)) return CellType::Air;  // above the mesh, or not a number
+  const int i = grid_.column(static_cast<int>(std::max(-1.0, std::min(fx, static_cast<double>(grid_.nx)))));
+  if (i < 0 || fz < 0.0) return CellType::Solid;
+  return type_[grid_.cell(i, static_cast<int>(fz))];
+}
+
+void Projection::keep_out_of_walls(double x0, double z0, double& x, double& z, double& u, double& w) const {
+  if (type_at(x, z) != CellType::Solid || type_at(x0, z0) == CellType::Solid) return;
+  // Undo the move along each axis that enters the wall, stopping on the cell face (inelastic).
+  const double eps = 1e-3 * grid_.dx;
+  auto face = [&](double from, double to, double origin) {
+    const double c = std::floor((from - origin) / grid_.dx);
+    return to > from ? origin + (c + 1.0) * grid_.dx - eps : origin + c * grid_.dx + eps;
+  };
+  if (type_at(x, z0) == CellType::Solid) {
+    x = face(x0, x, grid_.x0);
+    u = 0.0;
+  }
+  if (type_at(x, z) == CellType::Solid) {
+    z = face(z0, z, grid_.z0);
+    w = 0.0;
+  }
 }
 
 double Projection::grad_x(double x, double z) const { return transfer_.smooth(Staggering::XFace, gx_, x, z); }

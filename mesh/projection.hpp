@@ -12,7 +12,9 @@
 // measures how far the surface is).
 //
 // Cells are solid (wall particles fill at least half of it), fluid or air, by the level set
-// psi = fluid fill + wall fill - 1/2 of the cells that are not solid (fluid where psi >= 0). Faces:
+// psi = fluid fill + wall fill - 1/2 of the cells that are not solid (fluid where psi >= 0); regions
+// of at most 4 air cells that the open air above the mesh does not reach are gaps in the fluid and
+// count as fluid. Faces:
 //   fluid-fluid: the 5-point operator with beta at the face;
 //   fluid-air:   p = 0 where psi crosses zero between the two centres, at theta dx from the fluid
 //                centre (ghost fluid, Gibou et al. 2002), so that the free surface sits at the particles'
@@ -74,6 +76,11 @@ class Projection {
   [[nodiscard]] double grad_z(double x, double z) const;
   [[nodiscard]] double pressure(double x, double z) const;
 
+  // A particle that moved from (x0, z0) into a solid cell is put back on the face it crossed, with
+  // the velocity across it set to zero (the mesh's walls act at their faces; a particle inside a wall
+  // would drop out of the fluid cells and jolt the pressure).
+  void keep_out_of_walls(double x0, double z0, double& x, double& z, double& u, double& w) const;
+  [[nodiscard]] CellType type_at(double x, double z) const;
   [[nodiscard]] const Grid& grid() const { return grid_; }
   [[nodiscard]] const std::vector<CellType>& types() const { return type_; }
   [[nodiscard]] const MeshFields& fields() const { return f_; }
@@ -95,6 +102,8 @@ class Projection {
   [[nodiscard]] double theta(std::size_t c, long n) const;
   const PoissonSystem& build_system(double dt, const ProjectionParameters& params);
   void classify();
+  // Small regions of air cells that the air above the mesh does not reach become fluid.
+  void fill_enclosed_voids();
   // No air cell in the 3 x 3 block around (i, k): the fill there measures compression only.
   [[nodiscard]] bool away_from_air(int i, int k) const;
   void face_gradients();
@@ -103,6 +112,8 @@ class Projection {
   // gradient uses it.
   [[nodiscard]] double wall_velocity(Staggering s, int i, int k, CellType l, CellType r) const;
   void extend_pressure();
+  // Gradient at the face between cell (i, k) and its neighbour (i + di, k + dk).
+  [[nodiscard]] double face_gradient(int i, int k, int di, int dk) const;
 
   Grid grid_;
   ParticleTransfer transfer_;
@@ -112,6 +123,8 @@ class Projection {
   MeshFields f_;
   std::vector<double> psi_;
   std::vector<CellType> type_;
+  std::vector<long> region_;
+  std::vector<unsigned char> seen_;
   long pinned_ = -1;
   std::vector<double> betax_, betaz_, gx_, gz_;  // per face: beta, gradient of p
   std::vector<double> p_, p_ext_, scratch_;

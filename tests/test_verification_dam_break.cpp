@@ -31,22 +31,23 @@ History run(const std::string& scheme) {
   gs::testing::run_case("dam_break.toml",
                         {"numerics.scheme=\"" + scheme + "\"", "numerics.particle_spacing=0.0028575",
                          "numerics.end_time=0.19", "output.diagnostics_interval=0.001"},
-        [&](const gs::SimState& s) {
-          const auto f = gs::dam_break_front(s);
-          r.t.push_back(s.time);
-          r.front.push_back(f.front);
-          r.height.push_back(f.column_height);
-          const auto d = gs::measure(s);
-          if (r.t.size() == 1) {
-            r.mass0 = d.fluid_mass;
-            r.count0 = d.fluid_count;
-          }
-          r.count = d.fluid_count;
-          r.mass_drift = std::max(r.mass_drift, std::abs(d.fluid_mass / r.mass0 - 1.0));
-          const auto& ps = s.particles;
-          for (std::size_t i = 0; i < ps.size(); ++i)
-            if (ps.kind[i] == gs::Kind::Fluid && (ps.x[i] < 0.0 || ps.x[i] > 5 * a || ps.z[i] < 0.0)) ++r.escaped;
-        });
+                        [&](const gs::SimState& s) {
+                          const auto f = gs::dam_break_front(s);
+                          r.t.push_back(s.time);
+                          r.front.push_back(f.front);
+                          r.height.push_back(f.column_height);
+                          const auto d = gs::measure(s);
+                          if (r.t.size() == 1) {
+                            r.mass0 = d.fluid_mass;
+                            r.count0 = d.fluid_count;
+                          }
+                          r.count = d.fluid_count;
+                          r.mass_drift = std::max(r.mass_drift, std::abs(d.fluid_mass / r.mass0 - 1.0));
+                          const auto& ps = s.particles;
+                          for (std::size_t i = 0; i < ps.size(); ++i)
+                            if (ps.kind[i] == gs::Kind::Fluid && (ps.x[i] < 0.0 || ps.x[i] > 5 * a || ps.z[i] < 0.0))
+                              ++r.escaped;
+                        });
   return r;
 }
 

@@ -13,8 +13,8 @@ namespace {
 constexpr double L = 0.4, g = 9.81, rho0 = 1000.0, l0 = 0.01;
 
 struct PressureFigures {
-  double rms = 0.0;        // RMS of p - rho g d over the fluid particles, over rho g H
-  double worst = 0.0;      // largest |p / (rho g d) - 1| over particles deeper than l0
+  double rms = 0.0;    // RMS of p - rho g d over the fluid particles, over rho g H
+  double worst = 0.0;  // largest |p / (rho g d) - 1| over particles deeper than l0
   double worst_depth = 0.0;
 };
 
@@ -56,19 +56,19 @@ struct TankRun {
 
 TankRun run(const std::string& scheme, const std::string& end_time) {
   TankRun r;
-  const auto c = gs::testing::run_case(
-      "still_water.toml",
-      {"numerics.scheme=\"" + scheme + "\"", "numerics.particle_spacing=0.01", "numerics.end_time=" + end_time,
-       "output.diagnostics_interval=0.5"},
-      [&](const gs::SimState& s) {
-        const double level = gs::water_level(s, 0.5 * L, 0.0);
-        if (s.step == 0) r.level0 = level;
-        r.level_min = std::min(r.level_min, level);
-        r.level_max = std::max(r.level_max, level);
-        if (s.time >= 1.0) r.worst_rms = std::max(r.worst_rms, pressure_figures(s).rms);
-        r.end = pressure_figures(s);
-        r.steps = s.step;
-      });
+  const auto c = gs::testing::run_case("still_water.toml",
+                                       {"numerics.scheme=\"" + scheme + "\"", "numerics.particle_spacing=0.01",
+                                        "numerics.end_time=" + end_time, "output.diagnostics_interval=0.5"},
+                                       [&](const gs::SimState& s) {
+                                         const double level = gs::water_level(s, 0.5 * L, 0.0);
+                                         if (s.step == 0) r.level0 = level;
+                                         r.level_min = std::min(r.level_min, level);
+                                         r.level_max = std::max(r.level_max, level);
+                                         if (s.time >= 1.0)
+                                           r.worst_rms = std::max(r.worst_rms, pressure_figures(s).rms);
+                                         r.end = pressure_figures(s);
+                                         r.steps = s.step;
+                                       });
   return r;
 }
 
@@ -84,12 +84,14 @@ TEST(VerificationIsphStillWater, RunsTenThousandSteps) { EXPECT_GE(isph().steps,
 TEST(VerificationIsphStillWater, PressureIsHydrostaticAtEveryParticle) {
   const TankRun& r = isph();
   const TankRun w = run("wcsph", "2");
-  std::printf("still water after %llu steps: RMS of p - rho g d over rho g H: isph %.3f %% (worst after 1 s %.3f %%), "
-              "wcsph %.3f %% (after 2 s, worst after 1 s %.3f %%)\n",
-              static_cast<unsigned long long>(r.steps), 100.0 * r.end.rms, 100.0 * r.worst_rms, 100.0 * w.end.rms,
-              100.0 * w.worst_rms);
-  std::printf("largest |p / (rho g d) - 1| below one spacing: isph %.3f %% at d = %.3f m, wcsph %.3f %% at d = %.3f m\n",
-              100.0 * r.end.worst, r.end.worst_depth, 100.0 * w.end.worst, w.end.worst_depth);
+  std::printf(
+      "still water after %llu steps: RMS of p - rho g d over rho g H: isph %.3f %% (worst after 1 s %.3f %%), "
+      "wcsph %.3f %% (after 2 s, worst after 1 s %.3f %%)\n",
+      static_cast<unsigned long long>(r.steps), 100.0 * r.end.rms, 100.0 * r.worst_rms, 100.0 * w.end.rms,
+      100.0 * w.worst_rms);
+  std::printf(
+      "largest |p / (rho g d) - 1| below one spacing: isph %.3f %% at d = %.3f m, wcsph %.3f %% at d = %.3f m\n",
+      100.0 * r.end.worst, r.end.worst_depth, 100.0 * w.end.worst, w.end.worst_depth);
   EXPECT_LT(r.end.worst, 0.01);
   EXPECT_LT(r.worst_rms, 0.005);
   EXPECT_LT(r.worst_rms, w.worst_rms);
