@@ -130,9 +130,9 @@ StepInfo IsphScheme::advance(SimState& state) {
 
   // 5. Correction at x^n, then the move.
   const mesh::Projection& proj = *projection_;
-  double moved2 = 0.0, speed2 = 0.0;
+  double speed2 = 0.0;
   bool finite = true;
-#pragma omp parallel for schedule(static) reduction(max : moved2, speed2) reduction(&& : finite)
+#pragma omp parallel for schedule(static) reduction(max : speed2) reduction(&& : finite)
   for (std::size_t i = 0; i < n; ++i) {
     const double x = ps.x[i], z = ps.z[i];
     ps.p[i] = proj.pressure(x, z);
@@ -144,14 +144,12 @@ StepInfo IsphScheme::advance(SimState& state) {
     proj.keep_out_of_walls(x, z, xn, zn, ps.u[i], ps.w[i]);
     ps.x[i] = state.domain.wrap_x(xn);
     ps.z[i] = zn;
-    const double s2 = ps.u[i] * ps.u[i] + ps.w[i] * ps.w[i];
-    moved2 = std::max(moved2, s2);
-    speed2 = std::max(speed2, s2);
+    speed2 = std::max(speed2, ps.u[i] * ps.u[i] + ps.w[i] * ps.w[i]);
     finite =
         finite && std::isfinite(ps.u[i]) && std::isfinite(ps.w[i]) && std::isfinite(ps.x[i]) && std::isfinite(ps.z[i]);
   }
   times_.mark(Phase::Integration);
-  nl.add_displacement(dt * std::sqrt(moved2));
+  nl.add_displacement(dt * std::sqrt(speed2));
   info.dt = dt;
   info.max_speed = std::sqrt(speed2);
   info.finite = finite && std::isfinite(dt);

@@ -7,6 +7,7 @@ namespace gs::mesh {
 
 Projection::Projection(const Grid& grid) : grid_(grid) {
   if (grid.nx < 3 || grid.nz < 2) throw std::invalid_argument("mesh: the projection needs at least 3 x 2 cells");
+  transfer_.bin(grid, {}, {}, {});  // the interpolations need the grid even without particles
 }
 
 Projection::Across Projection::across(int i, int k, int di, int dk) const {

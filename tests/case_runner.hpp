@@ -17,9 +17,10 @@ struct CaseRun {
   RunSummary summary;
 };
 
-// Loads cases/<name> with the overrides, calls `observe` at every diagnostics time, runs to the end.
+// Loads cases/<name> with the overrides, calls `observe` with the state and the scheme at every
+// diagnostics time, runs to the end.
 inline CaseRun run_case(const std::string& name, const std::vector<std::string>& overrides,
-                        std::function<void(const SimState&)> observe) {
+                        std::function<void(const SimState&, PressureScheme&)> observe) {
   const auto c = config::CaseFile::load(case_path(name), case_schema(), overrides);
   CaseRun r{set_up(c), {}};
   io::Log log;
@@ -27,12 +28,19 @@ inline CaseRun run_case(const std::string& name, const std::vector<std::string>&
   plan.dir.clear();
   plan.probes.clear();
   Runner runner(*r.setup.state, *r.setup.scheme, plan, log);
+  PressureScheme& scheme = *r.setup.scheme;
   runner.add_observer({"", {}, [&](const SimState& s) {
-                         observe(s);
+                         observe(s, scheme);
                          return std::vector<double>{};
                        }});
   r.summary = runner.run(r.setup.end_time, false);
   return r;
+}
+
+// The same for observers of the state alone.
+inline CaseRun run_case(const std::string& name, const std::vector<std::string>& overrides,
+                        std::function<void(const SimState&)> observe) {
+  return run_case(name, overrides, [&](const SimState& s, PressureScheme&) { observe(s); });
 }
 
 }  // namespace gs::testing

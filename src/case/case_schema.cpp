@@ -21,8 +21,7 @@ void geometry_section(config::Schema& s) {
                 "surface lies at (n + 1/2) l0.");
   s.string("geometry.type", std::nullopt, {"dam_break", "still_water", "poiseuille", "porous_box", "uniform_channel"},
            "which layout to build (porous_box: a periodic channel filled with a uniform porous medium; "
-           "uniform_channel: the periodic open channel over a porous bed; `gravelsph column` solves its 1D model, "
-           "its SPH run is not yet verified)");
+           "uniform_channel: the periodic open channel over a porous bed, whose 1D model `gravelsph column` solves)");
   s.integer("geometry.wall_layers", 3, "-", "layers of wall particles (3 cover the support 2h = 2.4 l0)",
             Range{}.at_least(1).at_most(10));
   const std::vector<std::string> dam{"dam_break"}, still{"still_water"}, tanks{"dam_break", "still_water"},

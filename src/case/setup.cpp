@@ -30,16 +30,6 @@ FluidProperties fluid_properties(const config::CaseFile& c) {
 
 namespace {
 
-// u(z) of a column profile, linear between cell centres, zero at the bottom, constant above the top.
-double interpolate_profile(const ColumnProfile& p, double z) {
-  const double z_b = p.z.front() - 0.5 * (p.z[1] - p.z.front());
-  if (z <= p.z.front()) return p.u.front() * std::max(0.0, z - z_b) / (p.z.front() - z_b);
-  for (std::size_t i = 1; i < p.z.size(); ++i)
-    if (z <= p.z[i]) return p.u[i - 1] + (p.u[i] - p.u[i - 1]) * (z - p.z[i - 1]) / (p.z[i] - p.z[i - 1]);
-  return p.u.back();
-}
-
-// The speed at which a body force f balances the drag: f = (K_v + K_d u) u.
 // The largest h_a / h of the case: 1/sqrt(phi0) when the smoothing length scales in a porous medium.
 double largest_smoothing_scale(const config::CaseFile& c) {
   if (!c.applies("numerics.smoothing_in_porous_media") || c.string("numerics.smoothing_in_porous_media") != "scaled")
@@ -200,9 +190,10 @@ CaseSetup set_up(const config::CaseFile& c) {
       for (std::size_t i = 0; i < ps.size(); ++i)
         if (ps.kind[i] == Kind::Fluid) ps.u[i] = interpolate_profile(p, ps.z[i]);
     }
-    s.warnings.push_back(
-        "the SPH run of a uniform channel is not yet verified: at l0 = 10 mm its free flow stays about a third "
-        "slower than the column model's (docs/verification.md); use `gravelsph column` for profiles");
+    if (c.string("numerics.scheme") == "wcsph")
+      s.warnings.push_back(
+          "with WCSPH the free flow of a uniform channel runs slower than the column model's (9 % of the surface "
+          "velocity at l0 = 5 mm, 18 % at 10 mm; docs/verification.md); the isph scheme follows it within 2 to 6 %");
   }
   s.scheme = make_scheme(c, layout.reference_speed);
   s.end_time = c.real("numerics.end_time");

@@ -116,7 +116,8 @@ int run(const CaseArgs& a, const std::string& out, int threads, bool overwrite) 
       fmt::format("{} at t = {:.6g} s after {} steps in {:.1f} s: {:.3g} M particle-steps/s, dt {:.3g} to {:.3g} s",
                   r.interrupted ? "interrupted" : "finished", r.end_time, r.steps, r.wall_seconds,
                   r.particle_steps_per_second / 1e6, r.min_dt, r.max_dt));
-  log.line(fmt::format("largest density variation |rho/rho0 - 1| = {:.3g} %", 100.0 * r.max_density_variation));
+  if (s.scheme->name() == "wcsph")  // the incompressible scheme keeps rho0
+    log.line(fmt::format("largest density variation |rho/rho0 - 1| = {:.3g} %", 100.0 * r.max_density_variation));
   if (r.max_density_variation > 0.05)
     log.line(
         fmt::format("warning: density varied by up to {:.3g} %, beyond the 1 % of a weakly compressible fluid: a "

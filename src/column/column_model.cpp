@@ -127,4 +127,12 @@ ColumnProfile solve_column_for_discharge(ColumnInput in, double q) {
   return solve_column(in);
 }
 
+double interpolate_profile(const ColumnProfile& p, double z) {
+  const double z_b = p.z.front() - 0.5 * (p.z[1] - p.z.front());
+  if (z <= p.z.front()) return p.u.front() * std::max(0.0, z - z_b) / (p.z.front() - z_b);
+  for (std::size_t i = 1; i < p.z.size(); ++i)
+    if (z <= p.z[i]) return p.u[i - 1] + (p.u[i] - p.u[i - 1]) * (z - p.z[i - 1]) / (p.z[i] - p.z[i - 1]);
+  return p.u.back();
+}
+
 }  // namespace gs

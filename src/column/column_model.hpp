@@ -40,4 +40,7 @@ ColumnProfile solve_column(const ColumnInput& in);
 // z_c + 5 m; std::invalid_argument if q lies outside what that range carries.
 ColumnProfile solve_column_for_discharge(ColumnInput in, double q);
 
+// u(z) of a column profile, linear between cell centres, zero at the bottom, constant above the top.
+double interpolate_profile(const ColumnProfile& p, double z);
+
 }  // namespace gs
