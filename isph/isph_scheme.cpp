@@ -159,7 +159,10 @@ StepInfo IsphScheme::advance(SimState& state) {
 }
 
 std::string IsphScheme::summary() const {
-  if (!projection_) return "isph (not initialised)";
+  if (!projection_)  // before initialise(): what the case asks for
+    return fmt::format("isph: projection on a background mesh of {} cells, {} solver",
+                       params_.mesh_spacing > 0.0 ? fmt::format("{:.4g} m", params_.mesh_spacing) : "l0",
+                       params_.linear_solver);
   const mesh::Grid& g = projection_->grid();
   return fmt::format("isph: projection on a {} x {} mesh of {:.4g} m cells, {}, volume relaxation over {:.3g} s", g.nx,
                      g.nz, g.dx, solver_->describe(), params_.volume_relaxation_time);

@@ -59,66 +59,101 @@ void ParticleTransfer::for_each_near(Staggering s, int i, int k, F&& f) const {
   }
 }
 
-void ParticleTransfer::spread(Staggering s, std::span<const double> q, std::vector<double>& out) const {
-  const int nx = grid_.nodes_x(s), nz = grid_.nodes_z(s);
-  out.resize(grid_.nodes(s));
-  const double inv_area = 1.0 / (grid_.dx * grid_.dx);
-#pragma omp parallel for schedule(static)
-  for (int k = 0; k < nz; ++k)
-    for (int i = 0; i < nx; ++i) {
-      double sum = 0.0;
-      for_each_near(s, i, k, [&](std::uint32_t a, double w, double, double) { sum += q[a] * w; });
-      out[grid_.node(s, i, k)] = sum * inv_area;
-    }
-}
+namespace {
 
-void ParticleTransfer::mean(Staggering s, std::span<const double> q, std::span<const double> f,
-                            std::vector<double>& out) const {
-  const int nx = grid_.nodes_x(s), nz = grid_.nodes_z(s);
-  out.resize(grid_.nodes(s));
-#pragma omp parallel for schedule(static)
-  for (int k = 0; k < nz; ++k)
-    for (int i = 0; i < nx; ++i) {
-      double s0 = 0.0, f0 = 0.0;
-      for_each_near(s, i, k, [&](std::uint32_t a, double N, double, double) {
-        s0 += q[a] * N;
-        f0 += q[a] * N * f[a];
-      });
-      out[grid_.node(s, i, k)] = s0 > 0.0 ? f0 / s0 : 0.0;
-    }
-}
-
-double ParticleTransfer::fit_node(Staggering s, int i, int k, std::span<const double> q,
-                                  std::span<const double> f) const {
-  // Moments of the weights (offsets in cells) and of the values.
-  double s0 = 0, sx = 0, sz = 0, sxx = 0, sxz = 0, szz = 0, f0 = 0, fx = 0, fz = 0;
-  for_each_near(s, i, k, [&](std::uint32_t a, double N, double ex, double ez) {
-    const double w = q[a] * N, wf = w * f[a];
+// Weighted moments of the offsets (in cells) and of one field's values, for a linear fit at a node.
+struct Moments {
+  double s0 = 0, sx = 0, sz = 0, sxx = 0, sxz = 0, szz = 0;
+  void add(double w, double ex, double ez) {
     s0 += w;
     sx += w * ex;
     sz += w * ez;
     sxx += w * ex * ex;
     sxz += w * ex * ez;
     szz += w * ez * ez;
+  }
+};
+struct FieldMoments {
+  double f0 = 0, fx = 0, fz = 0;
+  void add(double wf, double ex, double ez) {
     f0 += wf;
     fx += wf * ex;
     fz += wf * ez;
-  });
-  if (!(s0 > 0.0)) return 0.0;
-  // Cramer's rule for c0 of [s0 sx sz; sx sxx sxz; sz sxz szz] c = [f0 fx fz].
-  const double m00 = sxx * szz - sxz * sxz, m01 = sx * szz - sxz * sz, m02 = sx * sxz - sxx * sz;
-  const double det = s0 * m00 - sx * m01 + sz * m02;
-  if (det > 1e-3 * s0 * s0 * s0) return (f0 * m00 - sx * (fx * szz - sxz * fz) + sz * (fx * sxz - sxx * fz)) / det;
-  return f0 / s0;
+  }
+};
+
+// c0 of [s0 sx sz; sx sxx sxz; sz sxz szz] c = [f0 fx fz] by Cramer's rule; the weighted mean where the
+// particles do not determine a plane; 0 without weight.
+double linear_fit(const Moments& m, const FieldMoments& f) {
+  if (!(m.s0 > 0.0)) return 0.0;
+  const double m00 = m.sxx * m.szz - m.sxz * m.sxz, m01 = m.sx * m.szz - m.sxz * m.sz,
+               m02 = m.sx * m.sxz - m.sxx * m.sz;
+  const double det = m.s0 * m00 - m.sx * m01 + m.sz * m02;
+  if (det > 1e-3 * m.s0 * m.s0 * m.s0)
+    return (f.f0 * m00 - m.sx * (f.fx * m.szz - m.sxz * f.fz) + m.sz * (f.fx * m.sxz - m.sxx * f.fz)) / det;
+  return f.f0 / m.s0;
 }
 
-void ParticleTransfer::fit(Staggering s, std::span<const double> q, std::span<const double> f,
-                           std::vector<double>& out) const {
+}  // namespace
+
+double ParticleTransfer::fit_node(Staggering s, int i, int k, std::span<const double> q,
+                                  std::span<const double> f) const {
+  Moments m;
+  FieldMoments fm;
+  for_each_near(s, i, k, [&](std::uint32_t a, double N, double ex, double ez) {
+    const double w = q[a] * N;
+    m.add(w, ex, ez);
+    fm.add(w * f[a], ex, ez);
+  });
+  return linear_fit(m, fm);
+}
+
+void ParticleTransfer::mean_and_fits(Staggering s, std::span<const double> q, std::span<const double> mean_of,
+                                     std::vector<double>& mean_out,
+                                     const std::array<std::span<const double>, 2>& fit_of,
+                                     const std::array<std::vector<double>*, 2>& fit_out) const {
   const int nx = grid_.nodes_x(s), nz = grid_.nodes_z(s);
-  out.resize(grid_.nodes(s));
+  mean_out.resize(grid_.nodes(s));
+  for (std::size_t j = 0; j < 2; ++j)
+    if (!fit_of[j].empty()) fit_out[j]->resize(grid_.nodes(s));
+  const bool fit0 = !fit_of[0].empty(), fit1 = !fit_of[1].empty();
 #pragma omp parallel for schedule(static)
   for (int k = 0; k < nz; ++k)
-    for (int i = 0; i < nx; ++i) out[grid_.node(s, i, k)] = fit_node(s, i, k, q, f);
+    for (int i = 0; i < nx; ++i) {
+      Moments m;
+      FieldMoments f0, f1;
+      double mean = 0.0;
+      for_each_near(s, i, k, [&](std::uint32_t a, double N, double ex, double ez) {
+        const double w = q[a] * N;
+        mean += w * mean_of[a];
+        m.add(w, ex, ez);
+        if (fit0) f0.add(w * fit_of[0][a], ex, ez);
+        if (fit1) f1.add(w * fit_of[1][a], ex, ez);
+      });
+      const std::size_t node = grid_.node(s, i, k);
+      mean_out[node] = m.s0 > 0.0 ? mean / m.s0 : 0.0;
+      if (fit0) (*fit_out[0])[node] = linear_fit(m, f0);
+      if (fit1) (*fit_out[1])[node] = linear_fit(m, f1);
+    }
+}
+
+void ParticleTransfer::spread_two(Staggering s, std::span<const double> qa, std::span<const double> qb,
+                                  std::vector<double>& out_a, std::vector<double>& out_b) const {
+  const int nx = grid_.nodes_x(s), nz = grid_.nodes_z(s);
+  out_a.resize(grid_.nodes(s));
+  out_b.resize(grid_.nodes(s));
+  const double inv_area = 1.0 / (grid_.dx * grid_.dx);
+#pragma omp parallel for schedule(static)
+  for (int k = 0; k < nz; ++k)
+    for (int i = 0; i < nx; ++i) {
+      double sa = 0.0, sb = 0.0;
+      for_each_near(s, i, k, [&](std::uint32_t a, double w, double, double) {
+        sa += qa[a] * w;
+        sb += qb[a] * w;
+      });
+      out_a[grid_.node(s, i, k)] = sa * inv_area;
+      out_b[grid_.node(s, i, k)] = sb * inv_area;
+    }
 }
 
 double ParticleTransfer::smooth(Staggering s, const std::vector<double>& field, double x, double z) const {

@@ -96,23 +96,20 @@ const PoissonSystem& Projection::assemble(const ParticleView& v, double dt, cons
   particles_ = v;
   transfer_.bin(grid_, v.x, v.z, v.scale);
   MeshFields& f = f_;  // reused from step to step: no allocation once sized
-  transfer_.spread(Staggering::Centre, v.fluid_volume, f.fill);
-  transfer_.spread(Staggering::Centre, v.wall_volume, f.wall_fill);
+  transfer_.spread_two(Staggering::Centre, v.fluid_volume, v.wall_volume, f.fill, f.wall_fill);
   // The velocity goes by the weighted mean, whose weights are those of the gradient's way back
   // (smooth): the pair is adjoint, so the correction cannot amplify particle-scale velocity modes.
-  transfer_.mean(Staggering::XFace, v.fluid_volume, v.u, f.ux);
-  transfer_.mean(Staggering::ZFace, v.fluid_volume, v.w, f.uz);
-  // Porosity and drag: linear-exact fits in a porous medium, clear water (1 and 0) without one.
-  auto fit_or = [&](Staggering s, std::span<const double> q, double clear, std::vector<double>& out) {
-    if (q.empty())
-      out.assign(grid_.nodes(s), clear);
-    else
-      transfer_.fit(s, v.fluid_volume, q, out);
-  };
-  fit_or(Staggering::XFace, v.phi, 1.0, f.phix);
-  fit_or(Staggering::ZFace, v.phi, 1.0, f.phiz);
-  fit_or(Staggering::XFace, v.drag, 0.0, f.kx);
-  fit_or(Staggering::ZFace, v.drag, 0.0, f.kz);
+  // Porosity and drag go by linear-exact fits in a porous medium; clear water has 1 and 0.
+  transfer_.mean_and_fits(Staggering::XFace, v.fluid_volume, v.u, f.ux, {v.phi, v.drag}, {&f.phix, &f.kx});
+  transfer_.mean_and_fits(Staggering::ZFace, v.fluid_volume, v.w, f.uz, {v.phi, v.drag}, {&f.phiz, &f.kz});
+  if (v.phi.empty()) {
+    f.phix.assign(grid_.nodes(Staggering::XFace), 1.0);
+    f.phiz.assign(grid_.nodes(Staggering::ZFace), 1.0);
+  }
+  if (v.drag.empty()) {
+    f.kx.assign(grid_.nodes(Staggering::XFace), 0.0);
+    f.kz.assign(grid_.nodes(Staggering::ZFace), 0.0);
+  }
   return build_system(dt, params);
 }
 

@@ -35,6 +35,25 @@ struct Cloud {
 
 double linear(double x, double z) { return 2.0 - 3.0 * x + 5.0 * z; }
 
+// The single transfers through the fused calls the projection uses.
+std::vector<double> fit(const ParticleTransfer& t, Staggering s, const std::vector<double>& q,
+                        const std::vector<double>& f) {
+  std::vector<double> mean, out;
+  t.mean_and_fits(s, q, f, mean, {f, {}}, {&out, nullptr});
+  return out;
+}
+std::vector<double> mean(const ParticleTransfer& t, Staggering s, const std::vector<double>& q,
+                         const std::vector<double>& f) {
+  std::vector<double> out;
+  t.mean_and_fits(s, q, f, out, {}, {nullptr, nullptr});
+  return out;
+}
+std::vector<double> spread(const ParticleTransfer& t, Staggering s, const std::vector<double>& q) {
+  std::vector<double> out, other;
+  t.spread_two(s, q, q, out, other);
+  return out;
+}
+
 TEST(ParticleTransfer, FitReproducesALinearFieldOnDisorderedParticles) {
   Cloud c(0.3);
   ParticleTransfer t;
@@ -43,8 +62,7 @@ TEST(ParticleTransfer, FitReproducesALinearFieldOnDisorderedParticles) {
   std::vector<double> f(c.x.size());
   for (std::size_t a = 0; a < f.size(); ++a) f[a] = linear(0.0, c.z[a]);
   for (const Staggering s : all_staggerings) {
-    std::vector<double> out;
-    t.fit(s, c.volume, f, out);
+    const std::vector<double> out = fit(t, s, c.volume, f);
     for (int k = 0; k < c.grid.nodes_z(s); ++k) {
       if (!c.interior(s, k)) continue;
       for (int i = 0; i < c.grid.nodes_x(s); ++i)
@@ -63,8 +81,7 @@ TEST(ParticleTransfer, FitThenInterpolateGivesBackALinearFieldAtTheParticles) {
   std::vector<double> f(c.x.size());
   for (std::size_t a = 0; a < f.size(); ++a) f[a] = linear(c.x[a], c.z[a]);
   for (const Staggering s : all_staggerings) {
-    std::vector<double> nodes;
-    t.fit(s, c.volume, f, nodes);
+    const std::vector<double> nodes = fit(t, s, c.volume, f);
     for (std::size_t a = 0; a < f.size(); ++a) {
       // Particles whose surrounding nodes all have a full stencil.
       if (c.x[a] < 0.25 || c.x[a] > 0.75 || c.z[a] < 0.35 || c.z[a] > 0.85) continue;
@@ -87,8 +104,7 @@ TEST(ParticleTransfer, SpreadOfAUniformLatticeFillsEveryInteriorCellExactlyOnce)
       }
     ParticleTransfer t;
     t.bin(g, x, z, {});
-    std::vector<double> fill;
-    t.spread(Staggering::Centre, v, fill);
+    const std::vector<double> fill = spread(t, Staggering::Centre, v);
     for (int k = 2; k < g.nz - 2; ++k)
       for (int i = 0; i < g.nx; ++i) ASSERT_NEAR(fill[g.cell(i, k)], 1.0, 1e-12) << "offset " << offset;
   }
@@ -106,17 +122,16 @@ TEST(ParticleTransfer, MeanAndSmoothAreAdjoint) {
   std::vector<double> u(c.x.size());
   for (double& ui : u) ui = d(rng);
   const Staggering s = Staggering::XFace;
-  std::vector<double> mean, mass, g(c.grid.nodes(s));
+  std::vector<double> g(c.grid.nodes(s));
   for (double& gi : g) gi = d(rng);
   // Nodes near the top and bottom are renormalised by smooth(); keep the field there zero.
   for (int k = 0; k < c.grid.nodes_z(s); ++k)
     for (int i = 0; i < c.grid.nodes_x(s); ++i)
       if (!c.interior(s, k) || k < 3 || k > c.grid.nodes_z(s) - 4) g[c.grid.node(s, i, k)] = 0.0;
-  t.mean(s, c.volume, u, mean);
-  t.spread(s, c.volume, mass);
+  const std::vector<double> mean_u = mean(t, s, c.volume, u), mass = spread(t, s, c.volume);
   double particles = 0.0, faces = 0.0;
   for (std::size_t a = 0; a < u.size(); ++a) particles += c.volume[a] * u[a] * t.smooth(s, g, c.x[a], c.z[a]);
-  for (std::size_t f = 0; f < g.size(); ++f) faces += g[f] * mass[f] * c.grid.dx * c.grid.dx * mean[f];
+  for (std::size_t f = 0; f < g.size(); ++f) faces += g[f] * mass[f] * c.grid.dx * c.grid.dx * mean_u[f];
   EXPECT_NEAR(particles, faces, 1e-12 * std::abs(faces) + 1e-15);
 }
 

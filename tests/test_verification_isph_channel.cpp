@@ -1,4 +1,4 @@
-// The uniform porous channel over bed B1 (cases/b1_q90_uniform.toml at l0 = 10 mm, periodic in x,
+// The uniform porous channel over bed B1 (cases/b1_q90_uniform.toml at l0 = 7.5 mm, periodic in x,
 // started from rest) with the incompressible scheme: once steady, the time-averaged velocity profile
 // and the free-flow total shear stress against the column model, which solves the same closures'
 // steady balance (closures issue item 5b, ISPH issue item 4d).
@@ -12,7 +12,7 @@
 
 namespace {
 
-constexpr double l0 = 0.01, average_from = 60.0;
+constexpr double l0 = 0.0075, average_from = 60.0;
 
 struct ChannelRun {
   gs::ChannelProfile profile;
@@ -22,7 +22,7 @@ struct ChannelRun {
 
 const ChannelRun& channel() {
   static const ChannelRun r = [] {
-    const std::vector<std::string> overrides{"numerics.scheme=\"isph\"", "numerics.particle_spacing=0.01",
+    const std::vector<std::string> overrides{"numerics.scheme=\"isph\"", "numerics.particle_spacing=0.0075",
                                              "numerics.end_time=80", "output.diagnostics_interval=0.25"};
     const auto c =
         gs::config::CaseFile::load(gs::testing::case_path("b1_q90_uniform.toml"), gs::case_schema(), overrides);
@@ -47,7 +47,7 @@ const ChannelRun& channel() {
     const double rho_g_s0 = c.real("fluid.density") * c.real("fluid.gravity") * s0 / std::sqrt(1.0 + s0 * s0);
     run.comparison = gs::compare_with_column(run.profile, column, rho_g_s0, c.real("bed.crest"));
     std::printf(
-        "isph channel, l0 = 10 mm, %d samples from t = %.0f s: surface %.4f m; u RMS %.2f %% of the column's "
+        "isph channel, l0 = 7.5 mm, %d samples from t = %.0f s: surface %.4f m; u RMS %.2f %% of the column's "
         "surface velocity %.3f m/s; free-flow total stress within %.1f %% (RMS %.1f %%)\n",
         run.profile.samples, average_from, run.profile.z_ws, 100.0 * run.comparison.rms_u, run.column_surface_velocity,
         100.0 * run.comparison.stress_max, 100.0 * run.comparison.stress_rms);
@@ -58,14 +58,14 @@ const ChannelRun& channel() {
 
 }  // namespace
 
-// Measured 5.5 %; the issues ask 5 %, which l0 = 5 mm meets (docs/verification.md).
+// Measured 4.7 % (10 mm: 5.4 %, 5 mm: see docs/verification.md).
 TEST(VerificationIsphChannel, VelocityProfileFollowsTheColumnModel) {
   ASSERT_GT(channel().profile.samples, 50);
-  EXPECT_LT(channel().comparison.rms_u, 0.06);
+  EXPECT_LT(channel().comparison.rms_u, 0.05);
 }
 
-// Measured within 7.7 to 8.9 % (RMS 3.3 to 3.7 %) at this resolution.
+// Measured RMS 3.0 %, largest 6.8 % (just above the crest).
 TEST(VerificationIsphChannel, TotalShearStressFollowsTheSlopeInTheFreeFlow) {
-  EXPECT_LT(channel().comparison.stress_max, 0.10);
   EXPECT_LT(channel().comparison.stress_rms, 0.05);
+  EXPECT_LT(channel().comparison.stress_max, 0.08);
 }
