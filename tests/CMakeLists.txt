@@ -38,3 +38,12 @@ if(MPIEXEC_EXECUTABLE)
   set_tests_properties(PetscSolve.SameOnOneAndTwoRanks PROPERTIES LABELS unit TIMEOUT 120
                        ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=passive")
 endif()
+
+# The whole program under mpirun: 2 ranks give the run of one, and only the first writes.
+if(MPIEXEC_EXECUTABLE)
+  add_test(NAME MpiRun.TwoRanksGiveTheRunOfOne
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mpi_run_matches_serial.sh $<TARGET_FILE:gravelsph>
+                   ${MPIEXEC_EXECUTABLE} ${CMAKE_SOURCE_DIR})
+  set_tests_properties(MpiRun.TwoRanksGiveTheRunOfOne PROPERTIES LABELS unit TIMEOUT 300
+                       ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=passive")
+endif()

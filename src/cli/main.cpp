@@ -19,6 +19,7 @@
 #include "config/case_file.hpp"
 #include "io/csv_writer.hpp"
 #include "io/run_folder.hpp"
+#include "mesh/solvers.hpp"
 
 namespace {
 
@@ -81,11 +82,42 @@ std::string summary_toml(const gs::RunSummary& r, const gs::PressureScheme& sche
       r.bytes_per_particle, r.interrupted);
 }
 
+// Ranks Open MPI's mpirun started this process among (1 without mpirun).
+int launched_ranks() {
+  const char* size = std::getenv("OMPI_COMM_WORLD_SIZE");
+  return size ? std::max(1, std::atoi(size)) : 1;
+}
+
+// Under mpirun every rank runs the whole particle simulation, and the pressure solve is shared
+// (PETSc's DMDA); the ranks other than the first write nothing.
+bool is_worker_rank(const gs::config::CaseFile& c) {
+  const int ranks = launched_ranks();
+  if (ranks == 1) return false;
+  if (c.string("numerics.scheme") != "isph" || c.string("isph.linear_solver") != "petsc")
+    throw std::runtime_error(fmt::format(
+        "started on {} MPI ranks: only numerics.scheme = \"isph\" with isph.linear_solver = \"petsc\" shares its "
+        "work between ranks; run this case without mpirun",
+        ranks));
+  return gs::mesh::petsc_rank() != 0;
+}
+
+// A rank other than the first: the same steps (the solves are collective), no output.
+int run_worker(gs::CaseSetup& s) {
+  gs::io::Log quiet;
+  quiet.silence();
+  s.output.dir.clear();
+  s.output.probes.clear();
+  gs::Runner runner(*s.state, *s.scheme, s.output, quiet);
+  runner.run(s.end_time, false);
+  return 0;
+}
+
 int run(const CaseArgs& a, const std::string& out, int threads, bool overwrite) {
   const auto c = gs::config::CaseFile::load(a.file, gs::case_schema(), a.overrides);
   auto s = gs::set_up(c);
   if (threads > 0) omp_set_num_threads(threads);
   const int nthreads = omp_get_max_threads();
+  if (is_worker_rank(c)) return run_worker(s);
   const fs::path dir = gs::io::choose_run_folder(out, c.string("case.name"), overwrite);
   write_text(dir / "case.toml", c.text());
   write_text(dir / "resolved.toml", c.resolved_toml());

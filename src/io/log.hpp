@@ -10,9 +10,12 @@ class Log {
  public:
   void open(const std::filesystem::path& file);
   void line(std::string_view text);
+  // Drops every line from now on (the ranks of an MPI run other than the first).
+  void silence() { quiet_ = true; }
 
  private:
   std::ofstream file_;
+  bool quiet_ = false;
 };
 
 }  // namespace gs::io
