@@ -22,11 +22,21 @@ void IsphScheme::initialise(SimState& state) {
   const auto [zmin, zmax] = std::minmax_element(ps.z.begin(), ps.z.end());
   // Particles sit at cell centres: the mesh starts half a spacing before the first particle, so that
   // the faces of the wall cells lie on the wall surfaces.
-  const mesh::Grid grid = state.domain.periodic_x
-                              ? mesh::cover(state.domain.x_min, state.domain.x_max, *zmin - 0.5 * l0,
-                                            *zmax + 0.5 * l0 + params_.mesh_headroom, dx, true)
-                              : mesh::cover(*xmin - 0.5 * l0, *xmax + 0.5 * l0, *zmin - 0.5 * l0,
-                                            *zmax + 0.5 * l0 + params_.mesh_headroom, dx, false);
+  const Domain& d = state.domain;
+  mesh::Grid grid;
+  if (d.periodic_z) {  // periodic both ways: the cells tile both periods
+    grid = mesh::cover(d.x_min, d.x_max, d.z_min, d.z_max, dx, true);
+    grid.nz = static_cast<int>(std::lround(d.period_z() / grid.dx));
+    if (std::abs(grid.nz * grid.dx - d.period_z()) > 1e-9 * d.period_z())
+      throw std::invalid_argument(
+          "isph: the periodic height is not a whole number of mesh cells of the periodic length");
+    grid.periodic_z = true;
+  } else if (d.periodic_x) {
+    grid = mesh::cover(d.x_min, d.x_max, *zmin - 0.5 * l0, *zmax + 0.5 * l0 + params_.mesh_headroom, dx, true);
+  } else {
+    grid = mesh::cover(*xmin - 0.5 * l0, *xmax + 0.5 * l0, *zmin - 0.5 * l0, *zmax + 0.5 * l0 + params_.mesh_headroom,
+                       dx, false);
+  }
   projection_ = std::make_unique<mesh::Projection>(grid);
   solver_ = mesh::make_linear_solver(params_.linear_solver, params_.petsc_options);
   pressure_.assign(grid.cells(), 0.0);
@@ -143,7 +153,7 @@ StepInfo IsphScheme::advance(SimState& state) {
     double xn = x + dt * ps.u[i], zn = z + dt * ps.w[i];
     proj.keep_out_of_walls(x, z, xn, zn, ps.u[i], ps.w[i]);
     ps.x[i] = state.domain.wrap_x(xn);
-    ps.z[i] = zn;
+    ps.z[i] = state.domain.wrap_z(zn);
     speed2 = std::max(speed2, ps.u[i] * ps.u[i] + ps.w[i] * ps.w[i]);
     finite =
         finite && std::isfinite(ps.u[i]) && std::isfinite(ps.w[i]) && std::isfinite(ps.x[i]) && std::isfinite(ps.z[i]);

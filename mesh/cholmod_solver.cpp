@@ -26,7 +26,7 @@ class CholmodSolver final : public LinearSolver {
     const Grid& g = s.grid;
     const std::size_t cells = g.cells();
     const bool same_pattern = analyses_ > 0 && s.active == active_ && g.nx == grid_.nx && g.nz == grid_.nz &&
-                              g.periodic_x == grid_.periodic_x;
+                              g.periodic_x == grid_.periodic_x && g.periodic_z == grid_.periodic_z;
     if (!same_pattern) {
       active_ = s.active;
       grid_ = g;
@@ -46,7 +46,7 @@ class CholmodSolver final : public LinearSolver {
         triplets_.emplace_back(r, r, s.diag[c]);
         b_[r] = s.rhs[c];
         if (const int e = g.column(i + 1); e >= 0 && e != i) add_lower(r, index_[g.cell(e, k)], -s.east[c]);
-        if (k + 1 < g.nz) add_lower(r, index_[g.cell(i, k + 1)], -s.north[c]);
+        if (const int n = g.row(k + 1); n >= 0 && n != k) add_lower(r, index_[g.cell(i, n)], -s.north[c]);
       }
     matrix_.resize(unknowns_, unknowns_);
     matrix_.setFromTriplets(triplets_.begin(), triplets_.end());

@@ -15,6 +15,7 @@ struct Grid {
   double dx = 0.0;            // cell side, m
   int nx = 0, nz = 0;         // cells along x and z
   bool periodic_x = false;
+  bool periodic_z = false;  // only with periodic_x (the Taylor-Green vortex)
 
   [[nodiscard]] std::size_t cells() const { return static_cast<std::size_t>(nx) * static_cast<std::size_t>(nz); }
   [[nodiscard]] std::size_t cell(int i, int k) const {
@@ -25,9 +26,17 @@ struct Grid {
     if (periodic_x) return ((i % nx) + nx) % nx;
     return i >= 0 && i < nx ? i : -1;
   }
+  // Row index k brought into [0, nz) when periodic in z; -1 outside otherwise.
+  [[nodiscard]] int row(int k) const {
+    if (periodic_z) return ((k % nz) + nz) % nz;
+    return k >= 0 && k < nz ? k : -1;
+  }
+  // The face indices of cell (i, k)'s east x-face and north z-face (its west and south faces are i and k).
+  [[nodiscard]] int east_face(int i) const { return periodic_x ? column(i + 1) : i + 1; }
+  [[nodiscard]] int north_face(int k) const { return periodic_z ? row(k + 1) : k + 1; }
   // Nodes of a staggering along x and z: faces add one at the far end unless periodic.
   [[nodiscard]] int nodes_x(Staggering s) const { return s == Staggering::XFace && !periodic_x ? nx + 1 : nx; }
-  [[nodiscard]] int nodes_z(Staggering s) const { return s == Staggering::ZFace ? nz + 1 : nz; }
+  [[nodiscard]] int nodes_z(Staggering s) const { return s == Staggering::ZFace && !periodic_z ? nz + 1 : nz; }
   [[nodiscard]] std::size_t nodes(Staggering s) const {
     return static_cast<std::size_t>(nodes_x(s)) * static_cast<std::size_t>(nodes_z(s));
   }

@@ -19,8 +19,8 @@ void ParticleTransfer::bin(const Grid& grid, std::span<const double> x, std::spa
   for (std::size_t a = 0; a < n; ++a) {
     const int i = grid.column(static_cast<int>(std::floor((x[a] - grid.x0) / grid.dx)));
     const double fz = std::floor((z[a] - grid.z0) / grid.dx);
-    const bool in = i >= 0 && std::isfinite(fz) && fz >= 0.0 && fz < grid.nz;
-    cell_of_[a] = in ? static_cast<std::uint32_t>(grid.cell(i, static_cast<int>(fz))) : outside;
+    const int k = std::isfinite(fz) && std::abs(fz) < 1e9 ? grid.row(static_cast<int>(fz)) : -1;
+    cell_of_[a] = i >= 0 && k >= 0 ? static_cast<std::uint32_t>(grid.cell(i, k)) : outside;
     ++cell_start_[cell_of_[a] + 1];
   }
   for (std::size_t c = 0; c <= cells; ++c) cell_start_[c + 1] += cell_start_[c];
@@ -36,14 +36,20 @@ void ParticleTransfer::for_each_near(Staggering s, int i, int k, F&& f) const {
   const int i0 = static_cast<int>(std::floor((xn - reach - g.x0) / g.dx));
   int i1 = static_cast<int>(std::floor((xn + reach - g.x0) / g.dx));
   if (g.periodic_x) i1 = std::min(i1, i0 + g.nx - 1);  // each column once
-  const int k0 = std::max(0, static_cast<int>(std::floor((zn - reach - g.z0) / g.dx)));
-  const int k1 = std::min(g.nz - 1, static_cast<int>(std::floor((zn + reach - g.z0) / g.dx)));
-  const double period = g.nx * g.dx, inv_dx = 1.0 / g.dx;
+  int k0 = static_cast<int>(std::floor((zn - reach - g.z0) / g.dx));
+  int k1 = static_cast<int>(std::floor((zn + reach - g.z0) / g.dx));
+  if (g.periodic_z) {
+    k1 = std::min(k1, k0 + g.nz - 1);  // each row once
+  } else {
+    k0 = std::max(0, k0);
+    k1 = std::min(g.nz - 1, k1);
+  }
+  const double period = g.nx * g.dx, period_z = g.nz * g.dx, inv_dx = 1.0 / g.dx;
   for (int ii = i0; ii <= i1; ++ii) {
     const int col = g.column(ii);
     if (col < 0) continue;
     for (int kk = k0; kk <= k1; ++kk) {
-      const std::size_t c = g.cell(col, kk);
+      const std::size_t c = g.cell(col, g.row(kk));
       for (std::uint32_t n = cell_start_[c]; n < cell_start_[c + 1]; ++n) {
         const std::uint32_t a = sorted_[n];
         double ddx = x_[a] - xn;
@@ -51,9 +57,11 @@ void ParticleTransfer::for_each_near(Staggering s, int i, int k, F&& f) const {
         const double sa = scale_.empty() ? 1.0 : scale_[a], inv_s = 1.0 / sa;
         const double wx = bspline2(ddx * inv_dx * inv_s);
         if (wx == 0.0) continue;
-        const double wz = bspline2((z_[a] - zn) * inv_dx * inv_s);
+        double ddz = z_[a] - zn;
+        if (g.periodic_z) ddz -= period_z * std::round(ddz / period_z);
+        const double wz = bspline2(ddz * inv_dx * inv_s);
         if (wz == 0.0) continue;
-        f(a, wx * wz * inv_s * inv_s, ddx * inv_dx, (z_[a] - zn) * inv_dx);
+        f(a, wx * wz * inv_s * inv_s, ddx * inv_dx, ddz * inv_dx);
       }
     }
   }
@@ -163,7 +171,8 @@ double ParticleTransfer::smooth(Staggering s, const std::vector<double>& field, 
   const int ic = static_cast<int>(std::floor(fx + 0.5)), kc = static_cast<int>(std::floor(fz + 0.5));
   double sum = 0.0, weight = 0.0;
   for (int k = kc - 1; k <= kc + 1; ++k) {
-    if (k < 0 || k >= nz) continue;
+    const int kk = g.periodic_z ? ((k % nz) + nz) % nz : k;
+    if (kk < 0 || kk >= nz) continue;
     const double wz = bspline2(fz - k);
     for (int i = ic - 1; i <= ic + 1; ++i) {
       int ii = i;
@@ -172,7 +181,7 @@ double ParticleTransfer::smooth(Staggering s, const std::vector<double>& field, 
       else if (i < 0 || i >= nx)
         continue;
       const double w = wz * bspline2(fx - i);
-      sum += w * field[g.node(s, ii, k)];
+      sum += w * field[g.node(s, ii, kk)];
       weight += w;
     }
   }
@@ -192,9 +201,16 @@ double ParticleTransfer::interpolate(Staggering s, const std::vector<double>& fi
     i = std::clamp(i, 0, std::max(0, nx - 2));
     i1 = std::min(i + 1, nx - 1);
   }
-  k = std::clamp(k, 0, std::max(0, nz - 2));
-  const int k1 = std::min(k + 1, nz - 1);
-  const double tx = g.periodic_x ? fx - std::floor(fx) : fx - i, tz = fz - k;  // outside: linear extrapolation
+  int k1 = k + 1;
+  if (g.periodic_z) {
+    k = ((k % nz) + nz) % nz;
+    k1 = (k + 1) % nz;
+  } else {
+    k = std::clamp(k, 0, std::max(0, nz - 2));
+    k1 = std::min(k + 1, nz - 1);
+  }
+  // Outside a non-periodic grid: linear extrapolation.
+  const double tx = g.periodic_x ? fx - std::floor(fx) : fx - i, tz = g.periodic_z ? fz - std::floor(fz) : fz - k;
   const double a = field[g.node(s, i, k)], b = field[g.node(s, i1, k)], c = field[g.node(s, i, k1)],
                d = field[g.node(s, i1, k1)];
   return (1.0 - tz) * ((1.0 - tx) * a + tx * b) + tz * ((1.0 - tx) * c + tx * d);

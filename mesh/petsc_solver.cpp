@@ -75,7 +75,9 @@ class PetscSolver final : public LinearSolver {
   SolveReport solve(const PoissonSystem& s, std::vector<double>& p) override {
     const OptionsScope scope(options_);
     const Grid& g = s.grid;
-    if (!da_ || g.nx != grid_.nx || g.nz != grid_.nz || g.periodic_x != grid_.periodic_x) set_up_grid(g);
+    if (!da_ || g.nx != grid_.nx || g.nz != grid_.nz || g.periodic_x != grid_.periodic_x ||
+        g.periodic_z != grid_.periodic_z)
+      set_up_grid(g);
     assemble(s, p);
     check(KSPSetOperators(ksp_, A_, A_), "KSPSetOperators");
     check(KSPSolve(ksp_, b_, x_), "KSPSolve");
@@ -129,8 +131,8 @@ class PetscSolver final : public LinearSolver {
         // Periodic DMDAs take i - 1 and i + 1 past the edges and wrap them.
         if (g.periodic_x || ii + 1 < g.nx) add(i + 1, k, -s.east[c]);
         if (g.periodic_x || ii > 0) add(i - 1, k, -s.east[g.cell(g.column(ii - 1), kk)]);
-        if (kk + 1 < g.nz) add(i, k + 1, -s.north[c]);
-        if (kk > 0) add(i, k - 1, -s.north[g.cell(ii, kk - 1)]);
+        if (g.periodic_z || kk + 1 < g.nz) add(i, k + 1, -s.north[c]);
+        if (g.periodic_z || kk > 0) add(i, k - 1, -s.north[g.cell(ii, g.row(kk - 1))]);
         check(MatSetValuesStencil(A_, 1, &row, n, col, v, INSERT_VALUES), "MatSetValuesStencil");
         b[k][i] = s.rhs[c];
         x[k][i] = p.size() == g.cells() ? p[c] : 0.0;
@@ -144,8 +146,9 @@ class PetscSolver final : public LinearSolver {
   void set_up_grid(const Grid& g) {
     destroy_grid();
     grid_ = g;
-    check(DMDACreate2d(comm_, g.periodic_x ? DM_BOUNDARY_PERIODIC : DM_BOUNDARY_NONE, DM_BOUNDARY_NONE,
-                       DMDA_STENCIL_STAR, g.nx, g.nz, PETSC_DECIDE, PETSC_DECIDE, 1, 1, nullptr, nullptr, &da_),
+    check(DMDACreate2d(comm_, g.periodic_x ? DM_BOUNDARY_PERIODIC : DM_BOUNDARY_NONE,
+                       g.periodic_z ? DM_BOUNDARY_PERIODIC : DM_BOUNDARY_NONE, DMDA_STENCIL_STAR, g.nx, g.nz,
+                       PETSC_DECIDE, PETSC_DECIDE, 1, 1, nullptr, nullptr, &da_),
           "DMDACreate2d");
     check(DMSetUp(da_), "DMSetUp");
     check(DMCreateMatrix(da_, &A_), "DMCreateMatrix");

@@ -2,7 +2,7 @@
 // A symmetric positive-definite 5-point system on the cells of a grid, as both linear solvers take it:
 //   diag_c p_c - east_c p_E - east_W p_W - north_c p_N - north_S p_S = rhs_c,
 // where E, W, N, S are the neighbours of cell c and east_c (north_c) couples c with its east (north)
-// neighbour. A coupling across the grid's edge is zero unless the grid is periodic in x.
+// neighbour. A coupling across the grid's edge is zero unless the grid is periodic there.
 #include <vector>
 
 #include "mesh/grid.hpp"
@@ -31,8 +31,8 @@ struct PoissonSystem {
     double s = diag[c] * p[c];
     if (const int e = grid.column(i + 1); e >= 0) s -= east[c] * p[grid.cell(e, k)];
     if (const int w = grid.column(i - 1); w >= 0) s -= east[grid.cell(w, k)] * p[grid.cell(w, k)];
-    if (k + 1 < grid.nz) s -= north[c] * p[grid.cell(i, k + 1)];
-    if (k > 0) s -= north[grid.cell(i, k - 1)] * p[grid.cell(i, k - 1)];
+    if (const int n = grid.row(k + 1); n >= 0) s -= north[c] * p[grid.cell(i, n)];
+    if (const int b = grid.row(k - 1); b >= 0) s -= north[grid.cell(i, b)] * p[grid.cell(i, b)];
     return s;
   }
 };

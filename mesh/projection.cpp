@@ -11,7 +11,7 @@ Projection::Projection(const Grid& grid) : grid_(grid) {
 }
 
 Projection::Across Projection::across(int i, int k, int di, int dk) const {
-  const int col = grid_.column(i + di), row = k + dk;
+  const int col = grid_.column(i + di), row = grid_.periodic_z ? grid_.row(k + dk) : k + dk;
   if (row >= grid_.nz) return {-1, CellType::Air};
   if (col < 0 || row < 0) return {-1, CellType::Solid};
   const auto n = static_cast<long>(grid_.cell(col, row));
@@ -148,8 +148,9 @@ const PoissonSystem& Projection::build_system(double dt, const ProjectionParamet
       }
       system_.active[c] = 1;
       // The four faces: east, west, north, south; their node, beta, outward flux sign.
-      const std::size_t fe = grid_.node(Staggering::XFace, grid_.periodic_x ? grid_.column(i + 1) : i + 1, k),
-                        fw = grid_.node(Staggering::XFace, i, k), fn = grid_.node(Staggering::ZFace, i, k + 1),
+      const std::size_t fe = grid_.node(Staggering::XFace, grid_.east_face(i), k),
+                        fw = grid_.node(Staggering::XFace, i, k),
+                        fn = grid_.node(Staggering::ZFace, i, grid_.north_face(k)),
                         fs = grid_.node(Staggering::ZFace, i, k);
       struct Face {
         int di, dk;
@@ -212,7 +213,7 @@ void Projection::face_gradients() {
       gx_[f] =
           gradient(l.cell, l.type, r.cell, r.type, wall_velocity(Staggering::XFace, i, k, l.type, r.type), f_.kx[f]);
     }
-  for (int k = 0; k <= grid_.nz; ++k)
+  for (int k = 0; k < grid_.nodes_z(Staggering::ZFace); ++k)
     for (int i = 0; i < grid_.nx; ++i) {
       const Across l = across(i, k, 0, -1), r = across(i, k - 1, 0, 1);
       const std::size_t f = grid_.node(Staggering::ZFace, i, k);
@@ -250,8 +251,9 @@ void Projection::extrapolate_gradient(Staggering s, std::vector<double>& g) {
       int count = 0;
       for (const auto& [di, dk] : {std::pair{1, 0}, {-1, 0}, {0, 1}, {0, -1}}) {
         int ii = i + di;
-        const int kk = k + dk;
+        int kk = k + dk;
         if (grid_.periodic_x) ii = (ii + nx) % nx;
+        if (grid_.periodic_z) kk = (kk + nz) % nz;
         if (ii < 0 || ii >= nx || kk < 0 || kk >= nz || !has_fluid(ii, kk)) continue;
         sum += g[grid_.node(s, ii, kk)];
         ++count;
@@ -264,10 +266,11 @@ void Projection::extrapolate_gradient(Staggering s, std::vector<double>& g) {
 double Projection::face_gradient(int i, int k, int di, int dk) const {
   // The face between cell (i, k) and its neighbour (i + di, k + dk).
   if (di != 0) {
-    const int col = grid_.periodic_x ? grid_.column(i + std::max(di, 0)) : i + std::max(di, 0);
-    return gx_[grid_.node(Staggering::XFace, col, k)];
+    const int ii = grid_.column(i);  // (i, k) may lie across a periodic edge
+    return gx_[grid_.node(Staggering::XFace, di > 0 ? grid_.east_face(ii) : ii, grid_.row(k))];
   }
-  return gz_[grid_.node(Staggering::ZFace, i, k + std::max(dk, 0))];
+  const int kk = grid_.row(k);
+  return gz_[grid_.node(Staggering::ZFace, grid_.column(i), dk > 0 ? grid_.north_face(kk) : kk)];
 }
 
 void Projection::extend_pressure() {
@@ -301,7 +304,9 @@ void Projection::extend_pressure() {
 }
 
 CellType Projection::type_at(double x, double z) const {
-  const double fx = std::floor((x - grid_.x0) / grid_.dx), fz = std::floor((z - grid_.z0) / grid_.dx);
+  const double fx = std::floor((x - grid_.x0) / grid_.dx);
+  double fz = std::floor((z - grid_.z0) / grid_.dx);
+  if (grid_.periodic_z && std::isfinite(fz)) fz -= grid_.nz * std::floor(fz / grid_.nz);
   if (!(fz < grid_.nz)) return CellType::Air;  // above the mesh, or not a number
   const int i = grid_.column(static_cast<int>(std::max(-1.0, std::min(fx, static_cast<double>(grid_.nx)))));
   if (i < 0 || fz < 0.0) return CellType::Solid;
@@ -337,9 +342,10 @@ std::size_t Projection::fluid_cells() const {
 }
 
 double Projection::corrected_divergence(int i, int k) const {
-  const int fe = grid_.periodic_x ? grid_.column(i + 1) : i + 1;
-  const std::size_t faces_x[2] = {grid_.node(Staggering::XFace, fe, k), grid_.node(Staggering::XFace, i, k)};
-  const std::size_t faces_z[2] = {grid_.node(Staggering::ZFace, i, k + 1), grid_.node(Staggering::ZFace, i, k)};
+  const std::size_t faces_x[2] = {grid_.node(Staggering::XFace, grid_.east_face(i), k),
+                                  grid_.node(Staggering::XFace, i, k)};
+  const std::size_t faces_z[2] = {grid_.node(Staggering::ZFace, i, grid_.north_face(k)),
+                                  grid_.node(Staggering::ZFace, i, k)};
   const Across nx[2] = {across(i, k, 1, 0), across(i, k, -1, 0)}, nz[2] = {across(i, k, 0, 1), across(i, k, 0, -1)};
   double div = 0.0;
   for (int s = 0; s < 2; ++s) {

@@ -28,7 +28,7 @@ PairSet brute_force(const gs::ParticleSet& ps, const gs::Domain& d, double radiu
   for (std::size_t a = 0; a < ps.size(); ++a)
     for (std::size_t b = a + 1; b < ps.size(); ++b) {
       if (ps.kind[a] == gs::Kind::Wall && ps.kind[b] == gs::Kind::Wall) continue;
-      const double dx = d.wrap_dx(ps.x[a] - ps.x[b]), dz = ps.z[a] - ps.z[b];
+      const double dx = d.wrap_dx(ps.x[a] - ps.x[b]), dz = d.wrap_dz(ps.z[a] - ps.z[b]);
       if (dx * dx + dz * dz < radius * radius) {
         const long ia = static_cast<long>(ps.u[a]), ib = static_cast<long>(ps.u[b]);
         s.insert({std::min(ia, ib), std::max(ia, ib)});
@@ -85,6 +85,20 @@ TEST(NeighbourList, MatchesBruteForceWithPeriodicX) {
   for (std::size_t a = 0; a < ps.size(); ++a)
     for (auto n = nl.offsets()[a]; n < nl.offsets()[a + 1]; ++n)
       across |= std::abs(ps.x[a] - ps.x[nl.partners()[n]]) > 0.5;
+  EXPECT_TRUE(across);
+}
+
+TEST(NeighbourList, MatchesBruteForceWithPeriodicXAndZ) {
+  auto ps = random_particles(3000, 1.0, 0.5, 5);
+  for (double& z : ps.z) z = z < 0.0 ? z + 0.65 : z;  // all within the period [0, 0.65)
+  const gs::Domain d{true, 0.0, 1.0, true, 0.0, 0.65};
+  gs::NeighbourList nl(0.05, 0.1);
+  nl.build(ps, d);
+  EXPECT_EQ(listed(nl, ps), brute_force(ps, d, nl.radius()));
+  bool across = false;
+  for (std::size_t a = 0; a < ps.size(); ++a)
+    for (auto n = nl.offsets()[a]; n < nl.offsets()[a + 1]; ++n)
+      across |= std::abs(ps.z[a] - ps.z[nl.partners()[n]]) > 0.3;
   EXPECT_TRUE(across);
 }
 

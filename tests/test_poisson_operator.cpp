@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 
 #include "manufactured_poisson.hpp"
 #include "mesh/linear_solver.hpp"
@@ -63,3 +64,52 @@ TEST(LinearSolvers, PetscTakesItsOptionsFromTheOptionsString) {
 TEST(LinearSolvers, UnknownSolverIsAnError) { EXPECT_THROW(gs::mesh::make_linear_solver("lu"), std::invalid_argument); }
 
 }  // namespace
+
+namespace {
+
+// div grad p = -8 pi^2 sin(2 pi x) sin(2 pi z) on the unit square periodic in x and z: p = sin sin,
+// up to the constant that pinning the first cell fixes. Returns the largest error and the system.
+double periodic_error(int n, const char* solver, std::vector<double>* pressure = nullptr) {
+  using gs::mesh::Staggering;
+  gs::mesh::Grid grid{0.0, 0.0, 1.0 / n, n, n, true};
+  grid.periodic_z = true;
+  gs::mesh::Projection projection(grid);
+  gs::mesh::MeshFields f;
+  f.fill.assign(grid.cells(), 1.0);
+  f.wall_fill.assign(grid.cells(), 0.0);
+  for (auto* v : {&f.ux, &f.kx}) v->assign(grid.nodes(Staggering::XFace), 0.0);
+  for (auto* v : {&f.uz, &f.kz}) v->assign(grid.nodes(Staggering::ZFace), 0.0);
+  f.phix.assign(grid.nodes(Staggering::XFace), 1.0);
+  f.phiz.assign(grid.nodes(Staggering::ZFace), 1.0);
+  gs::mesh::PoissonSystem system = projection.assemble(std::move(f), 1.0, {1.0, 0.0, 0.01});
+  const double k = 2.0 * std::numbers::pi;
+  auto exact = [&](int i, int j) {
+    return std::sin(k * grid.node_x(Staggering::Centre, i)) * std::sin(k * grid.node_z(Staggering::Centre, j));
+  };
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i)
+      if (system.active[grid.cell(i, j)]) system.rhs[grid.cell(i, j)] = 2.0 * k * k * exact(i, j);  // -f
+  std::vector<double> p;
+  gs::mesh::make_linear_solver(solver, "", true)->solve(system, p);
+  double e = 0.0;
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) e = std::max(e, std::abs(p[grid.cell(i, j)] - (exact(i, j) - exact(0, 0))));
+  if (pressure) *pressure = p;
+  return e;
+}
+
+}  // namespace
+
+// A body of fluid without free surface or wall (the Taylor-Green vortex): the first cell is pinned,
+// the rest is second-order accurate, and both solvers agree on the doubly periodic mesh.
+TEST(PoissonOperator, DoublyPeriodicSolutionConvergesAtSecondOrder) {
+  std::vector<double> direct, iterative;
+  const double e16 = periodic_error(16, "cholmod"), e32 = periodic_error(32, "cholmod", &direct);
+  const double e32_petsc = periodic_error(32, "petsc", &iterative);
+  std::printf("doubly periodic Poisson: max error %.3e at 16, %.3e at 32 cells (order %.2f); petsc %.3e\n", e16, e32,
+              std::log2(e16 / e32), e32_petsc);
+  EXPECT_GT(std::log2(e16 / e32), 1.8);
+  double diff = 0.0;
+  for (std::size_t c = 0; c < direct.size(); ++c) diff = std::max(diff, std::abs(direct[c] - iterative[c]));
+  EXPECT_LT(diff, 1e-8);
+}

@@ -195,7 +195,7 @@ StepInfo WcsphScheme::advance(SimState& state) {
       const double drag = porous ? 1.0 / (1.0 + half * drag_[i]) : 1.0;
       const double uh = (u0_[i] + half * ax_[i]) * drag, wh = (w0_[i] + half * az_[i]) * drag;
       ps.x[i] = state.domain.wrap_x(x0_[i] + dt * uh);
-      ps.z[i] = z0_[i] + dt * wh;
+      ps.z[i] = state.domain.wrap_z(z0_[i] + dt * wh);
       ps.u[i] = porous ? 2.0 * uh - u0_[i] : u0_[i] + dt * ax_[i];
       ps.w[i] = porous ? 2.0 * wh - w0_[i] : w0_[i] + dt * az_[i];
       const double sh = std::max(uh * uh + wh * wh, 0.25 * (u0_[i] * u0_[i] + w0_[i] * w0_[i]));

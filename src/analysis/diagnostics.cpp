@@ -24,7 +24,7 @@ Diagnostics measure(const SimState& s) {
     for (std::size_t a = 0; a < ps.size(); ++a)
       for (auto n = nl.offsets()[a]; n < nl.offsets()[a + 1]; ++n) {
         const auto b = nl.partners()[n];
-        const double dx = s.domain.wrap_dx(ps.x[a] - ps.x[b]), dz = ps.z[a] - ps.z[b];
+        const double dx = s.domain.wrap_dx(ps.x[a] - ps.x[b]), dz = s.domain.wrap_dz(ps.z[a] - ps.z[b]);
         if (dx * dx + dz * dz >= r2max) continue;
         count += (ps.kind[a] == Kind::Fluid) + (ps.kind[b] == Kind::Fluid);
       }

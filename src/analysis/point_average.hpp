@@ -21,7 +21,7 @@ PointSums point_sums(const SimState& s, double x, double z, Field&& f) {
     const double r2max = k.support() * k.support();
     s.neighbours.for_each_candidate(x, z, s.domain, [&](std::uint32_t b) {
       if (ps.kind[b] != Kind::Fluid) return;
-      const double dx = s.domain.wrap_dx(x - ps.x[b]), dz = z - ps.z[b], r2 = dx * dx + dz * dz;
+      const double dx = s.domain.wrap_dx(x - ps.x[b]), dz = s.domain.wrap_dz(z - ps.z[b]), r2 = dx * dx + dz * dz;
       if (r2 >= r2max) return;
       const double vw = ps.m[b] / (ps.rho[b] * ps.phi[b]) * k.W(std::sqrt(r2));
       sums.volume += vw;

@@ -19,9 +19,11 @@ void geometry_section(config::Schema& s) {
                 "(Dalrymple & Knio 2001) in `wall_layers` layers, the first on the wall surface; fluid particles fill "
                 "the lattice points from one spacing inside, so a column n spacings high holds n rows and its free "
                 "surface lies at (n + 1/2) l0.");
-  s.string("geometry.type", std::nullopt, {"dam_break", "still_water", "poiseuille", "porous_box", "uniform_channel"},
+  s.string("geometry.type", std::nullopt,
+           {"dam_break", "still_water", "poiseuille", "porous_box", "uniform_channel", "taylor_green"},
            "which layout to build (porous_box: a periodic channel filled with a uniform porous medium; "
-           "uniform_channel: the periodic open channel over a porous bed, whose 1D model `gravelsph column` solves)");
+           "uniform_channel: the periodic open channel over a porous bed, whose 1D model `gravelsph column` solves; "
+           "taylor_green: the decaying vortex on a square periodic in x and z, without walls)");
   s.integer("geometry.wall_layers", 3, "-", "layers of wall particles (3 cover the support 2h = 2.4 l0)",
             Range{}.at_least(1).at_most(10));
   const std::vector<std::string> dam{"dam_break"}, still{"still_water"}, tanks{"dam_break", "still_water"},
@@ -42,6 +44,11 @@ void geometry_section(config::Schema& s) {
       .when("geometry.type", channel);
   s.real("geometry.channel_length", 5.0e-4, "m", "periodic length of the channel in x", Range{}.above(0))
       .when("geometry.type", periodic);
+  const std::vector<std::string> vortex{"taylor_green"};
+  s.real("geometry.box_length", 1.0, "m", "side L of the periodic square", Range{}.above(0))
+      .when("geometry.type", vortex);
+  s.real("geometry.vortex_speed", 1.0, "m/s", "velocity amplitude U0 of the vortex", Range{}.above(0))
+      .when("geometry.type", vortex);
 }
 
 const std::vector<std::string> porous_bed{"uniform_channel"}, porous_media{"uniform_channel", "porous_box"};

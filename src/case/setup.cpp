@@ -53,7 +53,7 @@ void check_consistency(const config::CaseFile& c) {
   const std::string& type = c.string("geometry.type");
   for (const char* key :
        {"geometry.column_width", "geometry.column_height", "geometry.tank_length", "geometry.tank_height",
-        "geometry.water_depth", "geometry.channel_height", "geometry.channel_length"}) {
+        "geometry.water_depth", "geometry.channel_height", "geometry.channel_length", "geometry.box_length"}) {
     if (!c.applies(key) || is_lattice_multiple(c.real(key), l0)) continue;
     const double n = std::floor(c.real(key) / l0);
     errors.push_back(c.locate(key, fmt::format("{:.6g} m is not a whole number of particle spacings l0 = {:.6g} m "
@@ -86,6 +86,8 @@ void check_consistency(const config::CaseFile& c) {
   } else if (type == "uniform_channel") {
     area = c.real("geometry.channel_length") *
            (c.real("flow.water_surface") - c.real("bed.trough") + c.real("bed.porous_thickness") + layers * l0);
+  } else if (type == "taylor_green") {
+    area = c.real("geometry.box_length") * c.real("geometry.box_length");
   } else {
     area = c.real("geometry.channel_length") * (c.real("geometry.channel_height") + 2.0 * layers * l0);
   }
@@ -119,6 +121,8 @@ Layout build_layout(const config::CaseFile& c, const FluidProperties& fluid, dou
     return porous_box_layout({c.real("geometry.channel_height"), c.real("geometry.channel_length"), phi}, walls, fluid,
                              ergun_speed(medium->drag(0.0, phi), f));
   }
+  if (type == "taylor_green")
+    return taylor_green_layout({c.real("geometry.box_length"), c.real("geometry.vortex_speed")}, l0, fluid);
   throw std::logic_error("unhandled geometry.type " + type);
 }
 

@@ -12,6 +12,7 @@
 // so the writes to b never race (see neighbours/neighbour_list.hpp).
 #include <cmath>
 #include <cstdint>
+#include <limits>
 
 #include "neighbours/domain.hpp"
 #include "neighbours/neighbour_list.hpp"
@@ -42,6 +43,9 @@ void for_each_pair(const NeighbourList& nl, const ParticleSet& ps, const Domain&
   const double* z = ps.z.data();
   const int nblocks = static_cast<int>(blocks.size()) - 1;
   const double period = domain.period(), half_period = 0.5 * period;
+  // z wraps only in a domain periodic in both directions (Periodic holds then).
+  const double period_z = domain.periodic_z ? domain.period_z() : 0.0,
+               half_period_z = domain.periodic_z ? 0.5 * period_z : std::numeric_limits<double>::infinity();
   const double* scale = nl.smoothing_scale().data();
 
   auto run_block = [&](int k) {
@@ -52,7 +56,8 @@ void for_each_pair(const NeighbourList& nl, const ParticleSet& ps, const Domain&
         const std::uint32_t b = partners[n];
         double dx = xa - x[b];
         if constexpr (Periodic) dx = dx > half_period ? dx - period : (dx < -half_period ? dx + period : dx);
-        const double dz = za - z[b];
+        double dz = za - z[b];
+        if constexpr (Periodic) dz = dz > half_period_z ? dz - period_z : (dz < -half_period_z ? dz + period_z : dz);
         const double r2 = dx * dx + dz * dz;
         auto interact = [&](const Kernel& k) {
           const double r = std::sqrt(r2);

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 
 namespace gs {
@@ -132,6 +133,27 @@ Layout poiseuille_layout(const PoiseuilleSpec& s, const WallSpec& walls, const F
   out.reference_speed = std::hypot(fluid.gx, fluid.gz) * L * L / (8.0 * fluid.nu);
   out.description =
       fmt::format("plane Poiseuille flow: channel {:.4g} m high, periodic over {:.4g} m", L, s.channel_length);
+  return out;
+}
+
+Layout taylor_green_layout(const TaylorGreenSpec& s, double l0, const FluidProperties& fluid) {
+  const double L = s.box_length, U = s.speed, rho0 = fluid.rho0, k = 2.0 * std::numbers::pi / L;
+  const int n = lattice_count(L, l0, "geometry.box_length");
+  Layout out;
+  auto& ps = out.particles;
+  ps.reserve(static_cast<std::size_t>(n) * n);
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      const double x = (i + 0.5) * l0, z = (j + 0.5) * l0;
+      ps.add(Kind::Fluid, x, z, rho0 * l0 * l0, rho0);
+      ps.u.back() = -U * std::cos(k * x) * std::sin(k * z);
+      ps.w.back() = U * std::sin(k * x) * std::cos(k * z);
+      ps.p.back() = -0.25 * rho0 * U * U * (std::cos(2.0 * k * x) + std::cos(2.0 * k * z));
+    }
+  out.domain = Domain{true, 0.0, L, true, 0.0, L};
+  out.reference_speed = U;
+  out.description = fmt::format("Taylor-Green vortex: periodic square {:.4g} m, U0 = {:.4g} m/s, Re = {:.4g}", L, U,
+                                fluid.nu > 0.0 ? U * L / fluid.nu : 0.0);
   return out;
 }
 

@@ -66,6 +66,14 @@ struct ChannelSpec {
 Layout uniform_channel_layout(const ChannelSpec& spec, const WallSpec& walls, const FluidProperties& fluid,
                               const PorousMedium& bed);
 
+// The Taylor-Green vortex on the square [0, box_length)^2, periodic in x and z, no walls: particles at
+// the centres of the lattice cells with u = -U0 cos(k x) sin(k z), w = U0 sin(k x) cos(k z) and
+// p = -(rho0 U0^2 / 4)(cos 2kx + cos 2kz), k = 2 pi / box_length.
+struct TaylorGreenSpec {
+  double box_length, speed;
+};
+Layout taylor_green_layout(const TaylorGreenSpec& spec, double l0, const FluidProperties& fluid);
+
 // Whether length is a whole number (at least 1) of spacings l0, to a relative 1e-6.
 bool is_lattice_multiple(double length, double l0);
 // Number of lattice spacings l0 in length; std::invalid_argument naming `what` if it is not whole.

@@ -63,9 +63,21 @@ void NeighbourList::build(ParticleSet& ps, const Domain& domain) {
     cell_x_ = cell;
     ncol_ = static_cast<int>(std::floor((xmax - xmin) / cell)) + 1;
   }
-  z0_ = zmin;
-  cell_z_ = cell;
-  nrow_ = static_cast<int>(std::floor((zmax - zmin) / cell)) + 1;
+  periodic_z_ = domain.periodic_z;
+  if (periodic_z_) {
+    if (!periodic_) throw std::invalid_argument("NeighbourList: a domain periodic in z must be periodic in x");
+    nrow_ = static_cast<int>(std::floor(domain.period_z() / cell));
+    if (nrow_ < 3)
+      throw std::invalid_argument(
+          fmt::format("periodic height {:.6g} m is shorter than three neighbour-search radii ({:.6g} m)",
+                      domain.period_z(), 3 * cell));
+    z0_ = domain.z_min;
+    cell_z_ = domain.period_z() / nrow_;
+  } else {
+    z0_ = zmin;
+    cell_z_ = cell;
+    nrow_ = static_cast<int>(std::floor((zmax - zmin) / cell)) + 1;
+  }
   if (static_cast<double>(ncol_) * nrow_ > 1e9)
     throw std::runtime_error("NeighbourList: particles spread over too many cells");
 
@@ -88,7 +100,8 @@ void NeighbourList::sort_by_cell(ParticleSet& ps, const Domain& domain) {
   cell_of_.resize(n);
   cell_start_.assign(ncell + 1, 0);
   for (std::size_t i = 0; i < n; ++i) {
-    const auto c = static_cast<std::uint32_t>(column_of(domain.wrap_x(ps.x[i])) * nrow_ + row_of(ps.z[i]));
+    const auto c =
+        static_cast<std::uint32_t>(column_of(domain.wrap_x(ps.x[i])) * nrow_ + row_of(domain.wrap_z(ps.z[i])));
     cell_of_[i] = c;
     ++cell_start_[c + 1];
   }
@@ -129,6 +142,7 @@ void NeighbourList::build_blocks() {
 template <class Fn>
 void NeighbourList::for_each_forward_candidate(std::uint32_t a, int col, int row, Fn&& f) const {
   auto cell_range = [&](int c, int r, std::uint32_t from) {
+    if (periodic_z_) r = (r + nrow_) % nrow_;
     if (r < 0 || r >= nrow_) return;
     const std::size_t cell = static_cast<std::size_t>(c) * nrow_ + r;
     for (std::uint32_t b = std::max(from, cell_start_[cell]); b < cell_start_[cell + 1]; ++b) f(b);
@@ -153,7 +167,7 @@ void NeighbourList::build_pairs(const ParticleSet& ps, const Domain& domain) {
     for_each_forward_candidate(a, col, row, [&](std::uint32_t b) {
       if (!interacts(ps.kind[a], ps.kind[b])) return;
       const double dx = domain.wrap_dx(ps.x[a] - ps.x[b]);
-      const double dz = ps.z[a] - ps.z[b];
+      const double dz = domain.wrap_dz(ps.z[a] - ps.z[b]);
       const double sab = scaled_ ? 0.5 * (scale_[a] + scale_[b]) : 1.0;
       if (dx * dx + dz * dz < r2max * sab * sab) emit(b);
     });

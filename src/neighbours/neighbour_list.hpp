@@ -77,7 +77,7 @@ class NeighbourList {
   bool built_ = false;
   double moved_ = 0.0, last_step_ = 0.0;
   std::size_t builds_ = 0;
-  bool periodic_ = false;
+  bool periodic_ = false, periodic_z_ = false;
   double x0_ = 0.0, z0_ = 0.0, cell_x_ = 1.0, cell_z_ = 1.0;
   int ncol_ = 1, nrow_ = 1;
   std::vector<std::uint32_t> cell_start_;  // size ncol*nrow + 1
@@ -91,7 +91,7 @@ class NeighbourList {
 template <class Fn>
 void NeighbourList::for_each_candidate(double x, double z, const Domain& domain, Fn&& f) const {
   const int c = column_of(domain.wrap_x(x));
-  const int r = row_of(z);
+  const int r = row_of(domain.wrap_z(z));
   for (int dc = -1; dc <= 1; ++dc) {
     int cc = c + dc;
     if (periodic_) {
@@ -99,7 +99,12 @@ void NeighbourList::for_each_candidate(double x, double z, const Domain& domain,
     } else if (cc < 0 || cc >= ncol_) {
       continue;
     }
-    for (int rr = std::max(0, r - 1); rr <= std::min(nrow_ - 1, r + 1); ++rr) {
+    for (int dr = -1; dr <= 1; ++dr) {
+      int rr = r + dr;
+      if (periodic_z_)
+        rr = (rr + nrow_) % nrow_;
+      else if (rr < 0 || rr >= nrow_)
+        continue;
       const std::uint32_t cell = static_cast<std::uint32_t>(cc * nrow_ + rr);
       for (std::uint32_t b = cell_start_[cell]; b < cell_start_[cell + 1]; ++b) f(b);
     }
