@@ -20,8 +20,9 @@ void IsphScheme::initialise(SimState& state) {
   const double dx = params_.mesh_spacing > 0.0 ? params_.mesh_spacing : l0;
   const auto [xmin, xmax] = std::minmax_element(ps.x.begin(), ps.x.end());
   const auto [zmin, zmax] = std::minmax_element(ps.z.begin(), ps.z.end());
-  // Particles sit at cell centres: the mesh starts half a spacing before the first particle, so that
-  // the faces of the wall cells lie on the wall surfaces.
+  // Particles of the initial lattice sit at cell centres (with the default spacing l0): the mesh starts
+  // half a spacing before the first particle, so the wall faces lie half a spacing inside the first
+  // wall layer.
   const Domain& d = state.domain;
   mesh::Grid grid;
   if (d.periodic_z) {  // periodic both ways: the cells tile both periods
@@ -140,9 +141,9 @@ StepInfo IsphScheme::advance(SimState& state) {
 
   // 5. Correction at x^n, then the move.
   const mesh::Projection& proj = *projection_;
-  double speed2 = 0.0;
+  double speed2 = 0.0, moved2 = 0.0;
   bool finite = true;
-#pragma omp parallel for schedule(static) reduction(max : speed2) reduction(&& : finite)
+#pragma omp parallel for schedule(static) reduction(max : speed2, moved2) reduction(&& : finite)
   for (std::size_t i = 0; i < n; ++i) {
     const double x = ps.x[i], z = ps.z[i];
     ps.p[i] = proj.pressure(x, z);
@@ -152,6 +153,7 @@ StepInfo IsphScheme::advance(SimState& state) {
     ps.w[i] = ws_[i] - c * proj.grad_z(x, z);
     double xn = x + dt * ps.u[i], zn = z + dt * ps.w[i];
     proj.keep_out_of_walls(x, z, xn, zn, ps.u[i], ps.w[i]);
+    moved2 = std::max(moved2, (xn - x) * (xn - x) + (zn - z) * (zn - z));  // after the stop at a wall
     ps.x[i] = state.domain.wrap_x(xn);
     ps.z[i] = state.domain.wrap_z(zn);
     speed2 = std::max(speed2, ps.u[i] * ps.u[i] + ps.w[i] * ps.w[i]);
@@ -159,7 +161,7 @@ StepInfo IsphScheme::advance(SimState& state) {
         finite && std::isfinite(ps.u[i]) && std::isfinite(ps.w[i]) && std::isfinite(ps.x[i]) && std::isfinite(ps.z[i]);
   }
   times_.mark(Phase::Integration);
-  nl.add_displacement(dt * std::sqrt(speed2));
+  nl.add_displacement(std::sqrt(moved2));
   info.dt = dt;
   info.max_speed = std::sqrt(speed2);
   info.finite = finite && std::isfinite(dt);

@@ -25,7 +25,8 @@ struct Parameters {
   std::string petsc_options;              // inserted into PETSc's options database
   double mesh_spacing = 0.0;              // m; 0: the particle spacing l0
   double mesh_headroom = 0.0;             // m of mesh above the highest particle at the start
-  // Time over which the projection removes a cell's volume excess: gamma = dt / time per step (0: off).
+  // Time over which the projection removes a cell's volume excess: gamma = min(1, dt / time) per step
+  // (0: off).
   // A time, not a fraction per step: with the small steps of a dam break a fixed fraction acts within
   // milliseconds on the fill's particle-scale noise and holds the draining column up (docs/verification.md).
   double volume_relaxation_time = 0.5;

@@ -1,7 +1,7 @@
 #pragma once
 // The Eulerian background mesh of the incompressible scheme: square cells of side dx over the
 // domain, pressure at cell centres and the normal velocity (superficial flux) at cell faces, as on
-// a marker-and-cell (MAC) grid. Periodic in x when the particle domain is.
+// a marker-and-cell (MAC) grid. Periodic in x, and in z, when the particle domain is.
 #include <cmath>
 #include <cstddef>
 

@@ -17,8 +17,8 @@ void ParticleTransfer::bin(const Grid& grid, std::span<const double> x, std::spa
   cell_of_.resize(n);
   cell_start_.assign(cells + 2, 0);
   for (std::size_t a = 0; a < n; ++a) {
-    const int i = grid.column(static_cast<int>(std::floor((x[a] - grid.x0) / grid.dx)));
-    const double fz = std::floor((z[a] - grid.z0) / grid.dx);
+    const double fx = std::floor((x[a] - grid.x0) / grid.dx), fz = std::floor((z[a] - grid.z0) / grid.dx);
+    const int i = std::isfinite(fx) && std::abs(fx) < 1e9 ? grid.column(static_cast<int>(fx)) : -1;
     const int k = std::isfinite(fz) && std::abs(fz) < 1e9 ? grid.row(static_cast<int>(fz)) : -1;
     cell_of_[a] = i >= 0 && k >= 0 ? static_cast<std::uint32_t>(grid.cell(i, k)) : outside;
     ++cell_start_[cell_of_[a] + 1];
@@ -168,13 +168,16 @@ double ParticleTransfer::smooth(Staggering s, const std::vector<double>& field, 
   const Grid& g = grid_;
   const int nx = g.nodes_x(s), nz = g.nodes_z(s);
   const double fx = (x - g.x0) / g.dx - Grid::offset_x(s), fz = (z - g.z0) / g.dx - Grid::offset_z(s);
-  const int ic = static_cast<int>(std::floor(fx + 0.5)), kc = static_cast<int>(std::floor(fz + 0.5));
+  constexpr double reach = 1.5;
+  const int i0 = static_cast<int>(std::ceil(fx - reach)), i1 = static_cast<int>(std::floor(fx + reach));
+  const int k0 = static_cast<int>(std::ceil(fz - reach)), k1 = static_cast<int>(std::floor(fz + reach));
   double sum = 0.0, weight = 0.0;
-  for (int k = kc - 1; k <= kc + 1; ++k) {
+  for (int k = k0; k <= k1; ++k) {
     const int kk = g.periodic_z ? ((k % nz) + nz) % nz : k;
     if (kk < 0 || kk >= nz) continue;
     const double wz = bspline2(fz - k);
-    for (int i = ic - 1; i <= ic + 1; ++i) {
+    if (wz == 0.0) continue;
+    for (int i = i0; i <= i1; ++i) {
       int ii = i;
       if (g.periodic_x)
         ii = ((i % nx) + nx) % nx;

@@ -47,10 +47,12 @@ class ParticleTransfer {
   // fit at one node.
   [[nodiscard]] double fit_node(Staggering s, int i, int k, std::span<const double> q, std::span<const double> f) const;
   [[nodiscard]] double interpolate(Staggering s, const std::vector<double>& field, double x, double z) const;
-  // The same with the B-spline weights of the transfers (the transpose of spread's weights; exact for
-  // linear fields away from the grid's edges, renormalised at them).
+  // The same with the B-spline weights of the transfers at scale 1 (the transpose of spread's weights
+  // for particles of scale 1; exact for linear fields away from the grid's edges, renormalised at them).
   [[nodiscard]] double smooth(Staggering s, const std::vector<double>& field, double x, double z) const;
   [[nodiscard]] const Grid& grid() const { return grid_; }
+  // The largest support scale of the particles binned.
+  [[nodiscard]] double max_scale() const { return max_scale_; }
 
  private:
   // Calls f(a, weight N_a) for every particle a that weighs on node (i, k) of staggering s.

@@ -144,6 +144,7 @@ class PetscSolver final : public LinearSolver {
   }
 
   void set_up_grid(const Grid& g) {
+    if (da_) check(KSPReset(ksp_), "KSPReset");  // operators of another size follow
     destroy_grid();
     grid_ = g;
     check(DMDACreate2d(comm_, g.periodic_x ? DM_BOUNDARY_PERIODIC : DM_BOUNDARY_NONE,
@@ -202,6 +203,12 @@ int petsc_size() {
   int s = 1;
   MPI_Comm_size(PETSC_COMM_WORLD, &s);
   return s;
+}
+
+void abort_ranks(int code) {
+  PetscBool initialised = PETSC_FALSE;
+  PetscInitialized(&initialised);
+  if (initialised) MPI_Abort(PETSC_COMM_WORLD, code);
 }
 
 std::unique_ptr<LinearSolver> make_petsc_solver(const std::string& options, bool serial) {

@@ -6,7 +6,8 @@
 namespace gs::mesh {
 
 Projection::Projection(const Grid& grid) : grid_(grid) {
-  if (grid.nx < 3 || grid.nz < 2) throw std::invalid_argument("mesh: the projection needs at least 3 x 2 cells");
+  if (grid.nx < 3 || grid.nz < (grid.periodic_z ? 3 : 2))
+    throw std::invalid_argument("mesh: the projection needs at least 3 x 2 cells (3 x 3 when periodic in z)");
   transfer_.bin(grid, {}, {}, {});  // the interpolations need the grid even without particles
 }
 
@@ -85,9 +86,11 @@ void Projection::fill_enclosed_voids() {
 }
 
 bool Projection::away_from_air(int i, int k) const {
-  // The transfers reach 1.5 cells: a cell's fill counts the particles of its 3 x 3 block.
-  for (int dk = -1; dk <= 1; ++dk)
-    for (int di = -1; di <= 1; ++di)
+  // The transfers reach 1.5 s cells: a cell's fill counts the particles of the block around it
+  // (3 x 3 cells at scale 1).
+  const int r = std::max(1, static_cast<int>(std::ceil(1.5 * transfer_.max_scale() - 0.5)));
+  for (int dk = -r; dk <= r; ++dk)
+    for (int di = -r; di <= r; ++di)
       if (across(i, k, di, dk).type == CellType::Air) return false;
   return true;
 }
@@ -363,7 +366,7 @@ std::size_t Projection::bytes() const {
                         &f_.kx,   &f_.kz,        &betax_,       &betaz_,       &gx_,           &gz_,        &p_,
                         &p_ext_,  &scratch_,     &system_.diag, &system_.east, &system_.north, &system_.rhs})
     b += v->capacity() * sizeof(double);
-  return b + type_.capacity();
+  return b + type_.capacity() + system_.active.capacity() + seen_.capacity() + region_.capacity() * sizeof(long);
 }
 
 }  // namespace gs::mesh

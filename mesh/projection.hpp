@@ -6,7 +6,8 @@
 //   u = u* - dt / (rho (1 + dt K)) grad p            (K: the drag rate, implicit as in the predictor)
 //   div(phi u) = 0  =>  div(beta grad p) = div(phi u*) / dt - gamma phi eps / dt^2,
 //   beta = phi / (rho (1 + dt K)),
-// where eps = fill - 1 is the cell's volume excess (particle volumes over cell area, less one) and
+// where eps = fill + wall fill - 1 is the cell's volume excess (particle volumes over cell area, less
+// one) and
 // gamma the volume relaxation that stops the volume from drifting (a density-invariant correction,
 // applied only where no air cell is within reach of the transfers, whose fill near the surface also
 // measures how far the surface is).
@@ -104,7 +105,7 @@ class Projection {
   void classify();
   // Small regions of air cells that the air above the mesh does not reach become fluid.
   void fill_enclosed_voids();
-  // No air cell in the 3 x 3 block around (i, k): the fill there measures compression only.
+  // No air cell within the transfers' reach of (i, k): the fill there measures compression only.
   [[nodiscard]] bool away_from_air(int i, int k) const;
   void face_gradients();
   void extrapolate_gradient(Staggering s, std::vector<double>& g);

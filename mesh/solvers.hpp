@@ -15,5 +15,7 @@ void ensure_petsc();
 // This process's rank and the number of ranks of PETSC_COMM_WORLD (starts PETSc).
 int petsc_rank();
 int petsc_size();
+// Ends every rank of PETSC_COMM_WORLD (MPI_Abort) when PETSc runs; returns otherwise.
+void abort_ranks(int code);
 
 }  // namespace gs::mesh

@@ -110,10 +110,10 @@ TEST(ParticleTransfer, SpreadOfAUniformLatticeFillsEveryInteriorCellExactlyOnce)
   }
 }
 
+// sum_a q_a u_a smooth(G)(x_a) = sum_f G_f M_f mean(u)_f with M_f = dx^2 spread(q)_f: the velocity's
+// way to the faces and the gradient's way back use the same weights (the stability of the
+// projection's correction rests on it).
 TEST(ParticleTransfer, MeanAndSmoothAreAdjoint) {
-  // sum_a q_a u_a smooth(G)(x_a) = sum_f G_f M_f mean(u)_f with M_f = dx^2 spread(q)_f: the velocity's
-  // way to the faces and the gradient's way back use the same weights (the stability of the
-  // projection's correction rests on it).
   Cloud c(0.45);
   ParticleTransfer t;
   t.bin(c.grid, c.x, c.z, {});
@@ -127,12 +127,12 @@ TEST(ParticleTransfer, MeanAndSmoothAreAdjoint) {
   // Nodes near the top and bottom are renormalised by smooth(); keep the field there zero.
   for (int k = 0; k < c.grid.nodes_z(s); ++k)
     for (int i = 0; i < c.grid.nodes_x(s); ++i)
-      if (!c.interior(s, k) || k < 3 || k > c.grid.nodes_z(s) - 4) g[c.grid.node(s, i, k)] = 0.0;
+      if (k < 3 || k > c.grid.nodes_z(s) - 4) g[c.grid.node(s, i, k)] = 0.0;
   const std::vector<double> mean_u = mean(t, s, c.volume, u), mass = spread(t, s, c.volume);
   double particles = 0.0, faces = 0.0;
   for (std::size_t a = 0; a < u.size(); ++a) particles += c.volume[a] * u[a] * t.smooth(s, g, c.x[a], c.z[a]);
   for (std::size_t f = 0; f < g.size(); ++f) faces += g[f] * mass[f] * c.grid.dx * c.grid.dx * mean_u[f];
-  EXPECT_NEAR(particles, faces, 1e-12 * std::abs(faces) + 1e-15);
+  EXPECT_NEAR(particles, faces, 1e-12 * std::abs(faces));
 }
 
 }  // namespace

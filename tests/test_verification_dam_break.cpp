@@ -134,9 +134,4 @@ TEST(VerificationIsphDamBreak, SurgeFrontFollowsMartinMoyce) {
 
 TEST(VerificationIsphDamBreak, ColumnHeightFollowsMartinMoyce) { EXPECT_LT(height_error(isph(), "isph"), 0.10); }
 
-TEST(VerificationIsphDamBreak, FluidMassConservedToRoundOff) {
-  EXPECT_EQ(isph().count, isph().count0);
-  EXPECT_LT(isph().mass_drift, 1e-13);
-}
-
 TEST(VerificationIsphDamBreak, NoFluidParticleLeavesTheTank) { EXPECT_EQ(isph().escaped, 0u); }

@@ -64,7 +64,7 @@ TEST(VerificationIsphChannel, VelocityProfileFollowsTheColumnModel) {
   EXPECT_LT(channel().comparison.rms_u, 0.05);
 }
 
-// Measured RMS 3.0 %, largest 6.8 % (just above the crest).
+// Measured RMS 3.1 %, largest 6.6 % (just above the crest).
 TEST(VerificationIsphChannel, TotalShearStressFollowsTheSlopeInTheFreeFlow) {
   EXPECT_LT(channel().comparison.stress_rms, 0.05);
   EXPECT_LT(channel().comparison.stress_max, 0.08);

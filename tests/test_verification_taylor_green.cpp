@@ -1,7 +1,7 @@
 // Taylor-Green vortex at Re = 100 on the periodic unit square (cases/taylor_green.toml: the
 // incompressible scheme, l0 = 0.02, 2,500 particles, no walls): the amplitude of the velocity mode
 // decays as exp(-8 pi^2 t / Re) and the pressure is -(rho U0^2 / 4)(cos 4 pi x + cos 4 pi z) exp(-16 pi^2 t / Re)
-// (../shared/data/README.md).
+// (Taylor & Green 1937).
 //
 // The amplitude is the least-squares projection of the particle velocities on the mode, robust
 // against single particles; the pressure error is the RMS of (p - mean) - (p_exact - mean) over its

@@ -34,6 +34,7 @@ void ChannelAverager::add(const ParticleSet& ps, std::span<const double> modelle
 ChannelProfile ChannelAverager::result() const {
   ChannelProfile p;
   p.samples = samples_;
+  p.bin = bin_;
   p.z_ws = samples_ > 0 ? trough_ + volume_ / (samples_ * length_) : trough_;
   for (std::size_t k = 0; k < n_.size(); ++k) {
     if (n_[k] == 0.0) continue;
@@ -49,8 +50,8 @@ ChannelProfile ChannelAverager::result() const {
 ColumnComparison compare_with_column(const ChannelProfile& p, const ColumnProfile& column, double rho_g_s0,
                                      double z_c) {
   ColumnComparison c;
-  if (p.z.size() < 2 || column.z.empty()) return c;
-  const double surface = column.u.back(), bin = p.z[1] - p.z[0];
+  if (p.z.empty() || column.z.empty()) return c;
+  const double surface = column.u.back(), bin = p.bin;
   double su = 0.0, ss = 0.0;
   int nu = 0, ns = 0;
   for (std::size_t k = 0; k < p.z.size(); ++k) {

@@ -18,6 +18,7 @@ namespace gs {
 struct ChannelProfile {
   std::vector<double> z, u, resolved, modelled;  // per layer with particles (layer centres)
   double z_ws = 0.0;
+  double bin = 0.0;  // layer height
   int samples = 0;
 };
 

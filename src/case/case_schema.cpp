@@ -214,8 +214,8 @@ void isph_section(config::Schema& s) {
   s.real("isph.mesh_headroom", 0.0, "m",
          "mesh above the highest particle of the start; fluid above the mesh falls freely", Range{}.at_least(0));
   s.real("isph.volume_relaxation_time", 0.5, "s",
-         "time over which the projection removes a cell's volume excess (stops volume drift; a fraction dt / "
-         "time per step); 0: off",
+         "time over which the projection removes a cell's volume excess (stops volume drift; the fraction "
+         "min(1, dt / time) per step); 0: off",
          Range{}.at_least(0));
 }
 

@@ -84,8 +84,9 @@ std::string summary_toml(const gs::RunSummary& r, const gs::PressureScheme& sche
 
 // Ranks Open MPI's mpirun started this process among (1 without mpirun).
 int launched_ranks() {
-  const char* size = std::getenv("OMPI_COMM_WORLD_SIZE");
-  return size ? std::max(1, std::atoi(size)) : 1;
+  for (const char* name : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE"})  // Open MPI; MPICH's Hydra
+    if (const char* size = std::getenv(name)) return std::max(1, std::atoi(size));
+  return 1;
 }
 
 // Under mpirun every rank runs the whole particle simulation, and the pressure solve is shared
@@ -112,12 +113,28 @@ int run_worker(gs::CaseSetup& s) {
   return 0;
 }
 
+int run_writer(const CaseArgs& a, const gs::config::CaseFile& c, gs::CaseSetup& s, const std::string& out,
+               bool overwrite);
+
 int run(const CaseArgs& a, const std::string& out, int threads, bool overwrite) {
   const auto c = gs::config::CaseFile::load(a.file, gs::case_schema(), a.overrides);
   auto s = gs::set_up(c);
   if (threads > 0) omp_set_num_threads(threads);
+  try {
+    if (is_worker_rank(c)) return run_worker(s);
+    return run_writer(a, c, s, out, overwrite);
+  } catch (const std::exception& e) {
+    if (launched_ranks() == 1) throw;
+    // The other ranks wait in a collective solve: stop them all.
+    std::cerr << "error: " << e.what() << '\n';
+    gs::mesh::abort_ranks(1);
+    throw;
+  }
+}
+
+int run_writer(const CaseArgs& a, const gs::config::CaseFile& c, gs::CaseSetup& s, const std::string& out,
+               bool overwrite) {
   const int nthreads = omp_get_max_threads();
-  if (is_worker_rank(c)) return run_worker(s);
   const fs::path dir = gs::io::choose_run_folder(out, c.string("case.name"), overwrite);
   write_text(dir / "case.toml", c.text());
   write_text(dir / "resolved.toml", c.resolved_toml());

@@ -1,5 +1,5 @@
 #pragma once
-// The region particles live in, and how its x boundaries behave.
+// The region particles live in, and which of its boundaries are periodic.
 #include <cmath>
 
 namespace gs {

@@ -57,7 +57,7 @@ class NeighbourList {
   [[nodiscard]] std::size_t bytes() const;
 
   // Calls f(b) for every particle b whose cell lies within one cell of the point (x, z); the caller
-  // checks the distance (use Domain::wrap_dx). Valid for distances up to support() times the largest
+  // checks the distance (use Domain::wrap_dx and wrap_dz). Valid for distances up to support() times the largest
   // smoothing scale.
   template <class Fn>
   void for_each_candidate(double x, double z, const Domain& domain, Fn&& f) const;
