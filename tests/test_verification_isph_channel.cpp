@@ -58,13 +58,13 @@ const ChannelRun& channel() {
 
 }  // namespace
 
-// Measured 4.7 % (10 mm: 5.4 %, 5 mm: see docs/verification.md).
+// Measured 4.66 % (10 mm: 5.4 %, 5 mm: see docs/verification.md).
 TEST(VerificationIsphChannel, VelocityProfileFollowsTheColumnModel) {
   ASSERT_GT(channel().profile.samples, 50);
   EXPECT_LT(channel().comparison.rms_u, 0.05);
 }
 
-// Measured RMS 3.1 %, largest 6.6 % (just above the crest).
+// Measured RMS 3.3 %, largest 7.4 % (just above the crest).
 TEST(VerificationIsphChannel, TotalShearStressFollowsTheSlopeInTheFreeFlow) {
   EXPECT_LT(channel().comparison.stress_rms, 0.05);
   EXPECT_LT(channel().comparison.stress_max, 0.08);
