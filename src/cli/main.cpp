@@ -82,7 +82,7 @@ std::string summary_toml(const gs::RunSummary& r, const gs::PressureScheme& sche
       r.bytes_per_particle, r.interrupted);
 }
 
-// Ranks Open MPI's mpirun started this process among (1 without mpirun).
+// Ranks the MPI launcher (Open MPI's or MPICH's mpirun) started this process among (1 without one).
 int launched_ranks() {
   for (const char* name : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE"})  // Open MPI; MPICH's Hydra
     if (const char* size = std::getenv(name)) return std::max(1, std::atoi(size));
