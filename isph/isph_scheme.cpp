@@ -6,8 +6,8 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "equations/pair_loop.hpp"
 #include "isph/force_rates.hpp"
+#include "sim/pair_sweep.hpp"
 
 namespace gs::isph {
 
@@ -54,13 +54,8 @@ template <class Group>
 void IsphScheme::sweep_pairs(SimState& state) {
   const double h = state.discretisation.h;
   Group rates{state.particles, ax_.data(), az_.data(), state.fluid.mu(), 0.01 * h * h};
-  if constexpr (Group::with_stress) {
-    rates.tau = stress_.stress();
-    rates.grad = stress_.gradient();
-  }
-  with_kernel(state.discretisation.kernel, h, [&](const auto& kernel) {
-    for_each_pair(state.neighbours, state.particles, state.domain, kernel, rates);
-  });
+  if constexpr (Group::with_stress) stress_.attach(rates);
+  gs::sweep_pairs(state, rates);
 }
 
 void IsphScheme::sweep_forces(SimState& state) {

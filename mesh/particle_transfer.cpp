@@ -25,8 +25,8 @@ void ParticleTransfer::bin(const Grid& grid, std::span<const double> x, std::spa
   }
   for (std::size_t c = 0; c <= cells; ++c) cell_start_[c + 1] += cell_start_[c];
   sorted_.resize(n);
-  std::vector<std::uint32_t> next(cell_start_.begin(), cell_start_.end() - 1);
-  for (std::size_t a = 0; a < n; ++a) sorted_[next[cell_of_[a]]++] = static_cast<std::uint32_t>(a);
+  next_.assign(cell_start_.begin(), cell_start_.end() - 1);  // reused: no allocation once sized
+  for (std::size_t a = 0; a < n; ++a) sorted_[next_[cell_of_[a]]++] = static_cast<std::uint32_t>(a);
 }
 
 template <class F>
@@ -195,25 +195,24 @@ double ParticleTransfer::interpolate(Staggering s, const std::vector<double>& fi
   const Grid& g = grid_;
   const int nx = g.nodes_x(s), nz = g.nodes_z(s);
   const double fx = (x - g.x0) / g.dx - Grid::offset_x(s), fz = (z - g.z0) / g.dx - Grid::offset_z(s);
-  int i = static_cast<int>(std::floor(fx)), k = static_cast<int>(std::floor(fz));
-  int i1 = i + 1;
-  if (g.periodic_x) {
-    i = ((i % nx) + nx) % nx;
-    i1 = (i + 1) % nx;
-  } else {
-    i = std::clamp(i, 0, std::max(0, nx - 2));
-    i1 = std::min(i + 1, nx - 1);
-  }
-  int k1 = k + 1;
-  if (g.periodic_z) {
-    k = ((k % nz) + nz) % nz;
-    k1 = (k + 1) % nz;
-  } else {
-    k = std::clamp(k, 0, std::max(0, nz - 2));
-    k1 = std::min(k + 1, nz - 1);
-  }
-  // Outside a non-periodic grid: linear extrapolation.
-  const double tx = g.periodic_x ? fx - std::floor(fx) : fx - i, tz = g.periodic_z ? fz - std::floor(fz) : fz - k;
+  // The lower node, the upper node and the fraction along one axis of n nodes; outside a non-periodic
+  // grid, linear extrapolation from the edge pair.
+  struct Span {
+    int lo, hi;
+    double t;
+  };
+  auto span = [](double f, int n, bool periodic) {
+    int lo = static_cast<int>(std::floor(f));
+    if (periodic) {
+      lo = ((lo % n) + n) % n;
+      return Span{lo, (lo + 1) % n, f - std::floor(f)};
+    }
+    lo = std::clamp(lo, 0, std::max(0, n - 2));
+    return Span{lo, std::min(lo + 1, n - 1), f - lo};
+  };
+  const Span sx = span(fx, nx, g.periodic_x), sz = span(fz, nz, g.periodic_z);
+  const int i = sx.lo, i1 = sx.hi, k = sz.lo, k1 = sz.hi;
+  const double tx = sx.t, tz = sz.t;
   const double a = field[g.node(s, i, k)], b = field[g.node(s, i1, k)], c = field[g.node(s, i, k1)],
                d = field[g.node(s, i1, k1)];
   return (1.0 - tz) * ((1.0 - tx) * a + tx * b) + tz * ((1.0 - tx) * c + tx * d);

@@ -62,7 +62,7 @@ class ParticleTransfer {
   Grid grid_;
   std::span<const double> x_, z_, scale_;
   double max_scale_ = 1.0;
-  std::vector<std::uint32_t> cell_start_, sorted_, cell_of_;
+  std::vector<std::uint32_t> cell_start_, sorted_, cell_of_, next_;
 };
 
 }  // namespace gs::mesh

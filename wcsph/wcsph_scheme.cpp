@@ -6,6 +6,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "sim/pair_sweep.hpp"
 #include "wcsph/rates.hpp"
 
 namespace gs::wcsph {
@@ -54,13 +55,8 @@ void WcsphScheme::sweep_pairs(SimState& state) {
     rates.delta_h_c0 = params_.density_diffusion * h * params_.c0;
     rates.diffused_density = rho_diff_.data();
   }
-  if constexpr (Group::with_stress) {
-    rates.tau = stress_.stress();
-    rates.grad = stress_.gradient();
-  }
-  with_kernel(state.discretisation.kernel, h, [&](const auto& kernel) {
-    for_each_pair(state.neighbours, state.particles, state.domain, kernel, rates);
-  });
+  if constexpr (Group::with_stress) stress_.attach(rates);
+  gs::sweep_pairs(state, rates);
 }
 
 void WcsphScheme::sweep_rates(SimState& state) {

@@ -4,6 +4,22 @@
 
 namespace gs {
 
+namespace detail {
+// Minimum-image separation over a period L.
+inline double minimum_image(double d, double L) {
+  if (d > 0.5 * L) return d - L;
+  if (d < -0.5 * L) return d + L;
+  return d;
+}
+// v brought back into [lo, hi); a non-finite v is returned as it is.
+inline double wrap_into(double v, double lo, double hi) {
+  if (!std::isfinite(v) || (v >= lo && v < hi)) return v;
+  const double L = hi - lo;
+  const double y = v - L * std::floor((v - lo) / L);
+  return y < hi ? y : lo;
+}
+}  // namespace detail
+
 struct Domain {
   bool periodic_x = false;
   double x_min = 0.0, x_max = 0.0;  // the period is [x_min, x_max) when periodic_x
@@ -12,36 +28,12 @@ struct Domain {
   double z_min = 0.0, z_max = 0.0;
   [[nodiscard]] double period() const { return x_max - x_min; }
   [[nodiscard]] double period_z() const { return z_max - z_min; }
-  // Minimum-image separation along z.
-  [[nodiscard]] double wrap_dz(double dz) const {
-    if (!periodic_z) return dz;
-    const double L = period_z();
-    if (dz > 0.5 * L) return dz - L;
-    if (dz < -0.5 * L) return dz + L;
-    return dz;
-  }
-  // Brings a coordinate back into [z_min, z_max) when periodic in z.
-  [[nodiscard]] double wrap_z(double z) const {
-    if (!periodic_z || !std::isfinite(z) || (z >= z_min && z < z_max)) return z;
-    const double L = period_z();
-    const double y = z - L * std::floor((z - z_min) / L);
-    return y < z_max ? y : z_min;
-  }
-  // Minimum-image separation along x.
-  [[nodiscard]] double wrap_dx(double dx) const {
-    if (!periodic_x) return dx;
-    const double L = period();
-    if (dx > 0.5 * L) return dx - L;
-    if (dx < -0.5 * L) return dx + L;
-    return dx;
-  }
-  // Brings a coordinate back into [x_min, x_max); a non-finite one is returned as it is.
-  [[nodiscard]] double wrap_x(double x) const {
-    if (!periodic_x || !std::isfinite(x) || (x >= x_min && x < x_max)) return x;
-    const double L = period();
-    const double y = x - L * std::floor((x - x_min) / L);
-    return y < x_max ? y : x_min;
-  }
+  // Minimum-image separations.
+  [[nodiscard]] double wrap_dx(double dx) const { return periodic_x ? detail::minimum_image(dx, period()) : dx; }
+  [[nodiscard]] double wrap_dz(double dz) const { return periodic_z ? detail::minimum_image(dz, period_z()) : dz; }
+  // Coordinates brought back into the period when periodic.
+  [[nodiscard]] double wrap_x(double x) const { return periodic_x ? detail::wrap_into(x, x_min, x_max) : x; }
+  [[nodiscard]] double wrap_z(double z) const { return periodic_z ? detail::wrap_into(z, z_min, z_max) : z; }
 };
 
 }  // namespace gs

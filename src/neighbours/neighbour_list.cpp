@@ -50,12 +50,18 @@ void NeighbourList::build(ParticleSet& ps, const Domain& domain) {
   if (n == 0) xmin = xmax = zmin = zmax = 0.0;
   periodic_ = domain.periodic_x;
   const double cell = radius_ * max_scale_;
-  if (periodic_) {
-    ncol_ = static_cast<int>(std::floor(domain.period() / cell));
-    if (ncol_ < 3)
+  // Cells that tile a period exactly, at least three (each pair found once).
+  auto periodic_cells = [&](double period, const char* what) {
+    const int n = static_cast<int>(std::floor(period / cell));
+    if (n < 3)
       throw std::invalid_argument(
-          fmt::format("periodic length {:.6g} m is shorter than three neighbour-search radii ({:.6g} m)",
-                      domain.period(), 3 * cell));
+          fmt::format("periodic {} {:.6g} m is shorter than three neighbour-search radii "
+                      "({:.6g} m)",
+                      what, period, 3 * cell));
+    return n;
+  };
+  if (periodic_) {
+    ncol_ = periodic_cells(domain.period(), "length");
     x0_ = domain.x_min;
     cell_x_ = domain.period() / ncol_;
   } else {
@@ -66,11 +72,7 @@ void NeighbourList::build(ParticleSet& ps, const Domain& domain) {
   periodic_z_ = domain.periodic_z;
   if (periodic_z_) {
     if (!periodic_) throw std::invalid_argument("NeighbourList: a domain periodic in z must be periodic in x");
-    nrow_ = static_cast<int>(std::floor(domain.period_z() / cell));
-    if (nrow_ < 3)
-      throw std::invalid_argument(
-          fmt::format("periodic height {:.6g} m is shorter than three neighbour-search radii ({:.6g} m)",
-                      domain.period_z(), 3 * cell));
+    nrow_ = periodic_cells(domain.period_z(), "height");
     z0_ = domain.z_min;
     cell_z_ = domain.period_z() / nrow_;
   } else {

@@ -19,9 +19,12 @@ class TurbulentStressField {
   void permute(const std::vector<std::uint32_t>& order);
   // "modelled_shear_stress", rho nu_t (du/dz + dw/dx) = -tau_xz (Pa), from the last sweep.
   void add_snapshot_field(std::size_t n, std::vector<io::ScalarField>& fields);
-  [[nodiscard]] bool empty() const { return tau_.empty(); }
-  [[nodiscard]] const Stress* stress() const { return tau_.data(); }
-  [[nodiscard]] VelocityGradient* gradient() { return grad_.data(); }
+  // Points a group with the stress term at this field: it reads the stress and sums the gradient.
+  template <class Group>
+  void attach(Group& group) {
+    group.tau = tau_.data();
+    group.grad = grad_.data();
+  }
   [[nodiscard]] std::size_t bytes() const;
 
  private:
