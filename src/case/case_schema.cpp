@@ -20,10 +20,12 @@ void geometry_section(config::Schema& s) {
                 "the lattice points from one spacing inside, so a column n spacings high holds n rows and its free "
                 "surface lies at (n + 1/2) l0.");
   s.string("geometry.type", std::nullopt,
-           {"dam_break", "still_water", "poiseuille", "porous_box", "uniform_channel", "taylor_green"},
+           {"dam_break", "still_water", "poiseuille", "porous_box", "uniform_channel", "open_channel", "taylor_green"},
            "which layout to build (porous_box: a periodic channel filled with a uniform porous medium; "
            "uniform_channel: the periodic open channel over a porous bed, whose 1D model `gravelsph column` solves; "
-           "taylor_green: the decaying vortex on a square periodic in x and z, without walls)");
+           "open_channel: the paper's flume of length 8 H_t_in with the porous inflow and the imaginary-wall "
+           "outflow (Sections 4-5); taylor_green: the decaying vortex on a square periodic in x and z, without "
+           "walls)");
   s.integer("geometry.wall_layers", 3, "-", "layers of wall particles (3 cover the support 2h = 2.4 l0)",
             Range{}.at_least(1).at_most(10));
   const std::vector<std::string> dam{"dam_break"}, still{"still_water"}, tanks{"dam_break", "still_water"},
@@ -49,9 +51,13 @@ void geometry_section(config::Schema& s) {
       .when("geometry.type", vortex);
   s.real("geometry.vortex_speed", 1.0, "m/s", "velocity amplitude U0 of the vortex", Range{}.above(0))
       .when("geometry.type", vortex);
+  s.real("geometry.length_factor", 8.0, "-", "length X_out - X_in of the open channel over H_t_in (paper: 8)",
+         Range{}.above(1))
+      .when("geometry.type", std::vector<std::string>{"open_channel"});
 }
 
-const std::vector<std::string> porous_bed{"uniform_channel"}, porous_media{"uniform_channel", "porous_box"};
+const std::vector<std::string> porous_bed{"uniform_channel", "open_channel"},
+    porous_media{"uniform_channel", "open_channel", "porous_box"}, open_channel{"open_channel"};
 
 void bed_section(config::Schema& s) {
   s.section_doc("bed",
@@ -128,9 +134,88 @@ void flow_section(config::Schema& s) {
   s.section_doc("flow", "The open-channel flow over the bed.");
   s.real("flow.water_surface", std::nullopt, "m", "water surface z_ws, in the frame of the bed levels (Table 1)")
       .when("geometry.type", porous_bed);
-  s.string("flow.initial_velocity", "rest", {"rest", "column"},
-           "start from rest, or from the column model's steady profile at the same depth")
+  s.string("flow.initial_velocity", "rest", {"rest", "column", "inflow"},
+           "start from rest, from the column model's steady profile at the same depth, or (open channel) with "
+           "the inflow velocity U_in everywhere")
       .when("geometry.type", porous_bed);
+  s.real("flow.discharge", std::nullopt, "m^3/s", "measuring discharge Q of the flume (Table 1: 0.090 to 0.250)",
+         Range{}.above(0))
+      .when("geometry.type", open_channel);
+  s.real("flow.flume_width", 0.9, "m", "flume width B_w; the 2D discharge is q = Q / B_w", Range{}.above(0))
+      .when("geometry.type", open_channel);
+}
+
+void inflow_section(config::Schema& s) {
+  s.section_doc("inflow",
+                "The porous inflow (paper Sections 4.1 and 5): `layers` columns of dummy particles upstream of X_in "
+                "= 0 with porosity phi_in, depth H_t_in = H_p + depth_factor (z_ws - z_t), hydrostatic pressure "
+                "and velocity U_in = q / (phi_in H_t_in); the porosity stays phi_in up to X_1 = X_in + "
+                "transition_start H_c and reaches the bed's profile at X_2 = X_in + transition_end H_c, with "
+                "Ergun's coefficients upstream of X_2.");
+  s.real("inflow.porosity", 0.75, "-", "porosity phi_in of the inflow region (paper: 0.75)", Range{}.above(0).at_most(1))
+      .when("geometry.type", open_channel);
+  s.real("inflow.depth_factor", 1.5, "-", "H_t_in = H_p + depth_factor (z_ws - z_t) (paper: 1.5)", Range{}.above(0))
+      .when("geometry.type", open_channel);
+  s.integer("inflow.layers", 3, "-", "columns of inflow dummy particles (paper: 3)", Range{}.at_least(1).at_most(10))
+      .when("geometry.type", open_channel);
+  s.real("inflow.ramp_time", 1.0, "s",
+         "the dummies' velocity rises linearly from 0 to U_in over this time (not in the paper; 0: U_in at once)",
+         Range{}.at_least(0))
+      .when("geometry.type", open_channel);
+  s.real("inflow.transition_start", 1.0, "-", "(X_1 - X_in) / H_c, where the porosity transition starts (paper: 1)",
+         Range{}.at_least(0))
+      .when("geometry.type", open_channel);
+  s.real("inflow.transition_end", 4.0, "-", "(X_2 - X_in) / H_c, where the bed's profile is reached (paper: 4)",
+         Range{}.above(0))
+      .when("geometry.type", open_channel);
+}
+
+void outflow_section(config::Schema& s) {
+  s.section_doc("outflow",
+                "The imaginary-wall outflow (paper Section 4.2, Eq. 8): `layers` columns of fixed imaginary "
+                "particles beyond X_out at spacing l0 with hydrostatic pressure up to the wall height H_ow; fluid "
+                "past X_out leaves. The paper tunes H_ow by trial (90 to 100 % of z_ws - z_b); `control = "
+                "\"auto\"` adjusts it during the spin-up instead: every `control_interval` the wall rises by "
+                "`control_gain` times the drop of the water surface from X_l to X_r, and it freezes once the drop "
+                "and the change of depth at X_m have stayed below `control_tolerance` for `control_settle` "
+                "intervals, or at `spin_up`.");
+  s.real("outflow.wall_height", 0.0, "m", "H_ow above z_b (the start value under control); 0: 0.95 (z_ws - z_b)",
+         Range{}.at_least(0))
+      .when("geometry.type", open_channel);
+  s.integer("outflow.layers", 3, "-", "columns of imaginary particles (paper: 3)", Range{}.at_least(1).at_most(10))
+      .when("geometry.type", open_channel);
+  s.string("outflow.control", "fixed", {"fixed", "auto"}, "keep H_ow, or adjust it during the spin-up")
+      .when("geometry.type", open_channel);
+  const std::vector<std::string> automatic{"auto"};
+  s.real("outflow.control_interval", 1.0, "s", "time between adjustments of H_ow", Range{}.above(0))
+      .when("outflow.control", automatic);
+  s.real("outflow.control_gain", 0.5, "-", "rise of H_ow per unit drop of the surface from X_l to X_r",
+         Range{}.above(0).at_most(5))
+      .when("outflow.control", automatic);
+  s.real("outflow.control_tolerance", 0.002, "m", "surface drop and depth change counted as steady",
+         Range{}.above(0))
+      .when("outflow.control", automatic);
+  s.integer("outflow.control_settle", 3, "-", "steady intervals in a row before H_ow freezes", Range{}.at_least(1))
+      .when("outflow.control", automatic);
+  s.real("outflow.spin_up", 25.0, "s", "H_ow freezes at this time at the latest", Range{}.above(0))
+      .when("outflow.control", automatic);
+}
+
+void analysis_section(config::Schema& s) {
+  s.section_doc("analysis",
+                "What `gravelsph analyse` measures in an open-channel run (paper Sections 5.1 and 5.3-5.5): the "
+                "measuring zone X_l = X_in + zone_start H_t_in to X_r = X_in + zone_end H_t_in with its middle X_m, "
+                "a fixed grid of `grid_spacing` over it, and the averaging window.");
+  s.real("analysis.zone_start", 4.5, "-", "(X_l - X_in) / H_t_in (paper: 4.5)", Range{}.above(0))
+      .when("geometry.type", open_channel);
+  s.real("analysis.zone_end", 6.5, "-", "(X_r - X_in) / H_t_in (paper: 6.5)", Range{}.above(0))
+      .when("geometry.type", open_channel);
+  s.real("analysis.grid_spacing", 0.005, "m", "spacing of the averaging grid (paper: 5 mm)", Range{}.above(0))
+      .when("geometry.type", open_channel);
+  s.real("analysis.window_start", 35.0, "s", "start of the time-averaging window (paper: 35)", Range{}.at_least(0))
+      .when("geometry.type", open_channel);
+  s.real("analysis.window_end", 45.0, "s", "end of the time-averaging window (paper: 45)", Range{}.above(0))
+      .when("geometry.type", open_channel);
 }
 
 void fluid_section(config::Schema& s) {
@@ -238,11 +323,14 @@ config::Schema make_schema() {
   bed_section(s);
   turbulence_section(s);
   flow_section(s);
+  inflow_section(s);
+  outflow_section(s);
   fluid_section(s);
   numerics_section(s);
   wcsph_section(s);
   isph_section(s);
   output_section(s);
+  analysis_section(s);
   return s;
 }
 

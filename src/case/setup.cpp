@@ -7,9 +7,13 @@
 #include <stdexcept>
 
 #include "analysis/dam_break.hpp"
+#include "analysis/open_channel_series.hpp"
+#include "boundaries/imaginary_wall.hpp"
+#include "boundaries/porous_inflow.hpp"
 #include "case/bed_setup.hpp"
 #include "column/column_model.hpp"
 #include "geometry/layouts.hpp"
+#include "geometry/open_channel.hpp"
 #include "isph/isph_scheme.hpp"
 #include "wcsph/wcsph_scheme.hpp"
 
@@ -86,6 +90,24 @@ void check_consistency(const config::CaseFile& c) {
   } else if (type == "uniform_channel") {
     area = c.real("geometry.channel_length") *
            (c.real("flow.water_surface") - c.real("bed.trough") + c.real("bed.porous_thickness") + layers * l0);
+  } else if (type == "open_channel") {
+    const double depth = c.real("bed.porous_thickness") +
+                         c.real("inflow.depth_factor") * (c.real("flow.water_surface") - c.real("bed.trough"));
+    area = (c.real("geometry.length_factor") + 0.1) * depth * (depth + layers * l0);
+    if (c.boolean("wcsph.hydrostatic_split"))
+      errors.push_back(c.locate("wcsph.hydrostatic_split",
+                                "is not available in the open channel, whose surface falls from the inflow to the "
+                                "outlet: turn it off"));
+    if (c.string("numerics.scheme") == "isph")
+      errors.push_back(c.locate("numerics.scheme",
+                                "isph does not handle the porous inflow and the imaginary wall yet (issue 5): use "
+                                "wcsph for the open channel"));
+    if (c.real("inflow.transition_end") <= c.real("inflow.transition_start"))
+      errors.push_back(c.locate("inflow.transition_end", "must lie beyond inflow.transition_start"));
+    if (c.real("analysis.zone_end") <= c.real("analysis.zone_start") ||
+        c.real("analysis.zone_end") >= c.real("geometry.length_factor"))
+      errors.push_back(c.locate("analysis.zone_end",
+                                "must lie beyond analysis.zone_start and before the outlet (geometry.length_factor)"));
   } else if (type == "taylor_green") {
     area = c.real("geometry.box_length") * c.real("geometry.box_length");
   } else {
@@ -98,6 +120,51 @@ void check_consistency(const config::CaseFile& c) {
                              "can hold",
                              l0, area / (l0 * l0), max_particles)));
   if (!errors.empty()) throw config::CaseError(std::move(errors));
+}
+
+OpenChannelSpec open_channel_spec(const config::CaseFile& c, const BedClosures& bed) {
+  OpenChannelSpec s;
+  s.z_b = bed.z_b;
+  s.z_t = bed.z_t();
+  s.z_c = bed.z_c();
+  s.z_ws = c.real("flow.water_surface");
+  s.discharge = c.real("flow.discharge") / c.real("flow.flume_width");
+  s.inflow_porosity = c.real("inflow.porosity");
+  s.inflow_depth_factor = c.real("inflow.depth_factor");
+  s.inflow_layers = static_cast<int>(c.integer("inflow.layers"));
+  s.transition_start = c.real("inflow.transition_start");
+  s.transition_end = c.real("inflow.transition_end");
+  s.length_factor = c.real("geometry.length_factor");
+  s.zone_start = c.real("analysis.zone_start");
+  s.zone_end = c.real("analysis.zone_end");
+  return s;
+}
+
+// The porous inflow and the imaginary-wall outflow of an open channel.
+void add_open_boundaries(const config::CaseFile& c, const OpenChannelSpec& spec, const OpenChannelGeometry& g,
+                         SimState& state) {
+  state.fixes.add(std::make_unique<PorousInflow>(
+      InflowSpec{g.x_in, g.column_spacing, spec.inflow_layers, g.inflow_velocity, c.real("inflow.ramp_time")}));
+  OutflowSpec out;
+  out.x_out = g.x_out;
+  out.z_b = spec.z_b;
+  out.wall_height = c.real("outflow.wall_height") > 0.0 ? c.real("outflow.wall_height") : 0.95 * (spec.z_ws - spec.z_b);
+  out.spacing = state.discretisation.l0;
+  out.layers = static_cast<int>(c.integer("outflow.layers"));
+  if (c.string("outflow.control") == "auto") {
+    OutflowControl k;
+    k.x_l = g.x_l;
+    k.x_m = g.x_m;
+    k.x_r = g.x_r;
+    k.interval = c.real("outflow.control_interval");
+    k.gain = c.real("outflow.control_gain");
+    k.tolerance = c.real("outflow.control_tolerance");
+    k.settle = static_cast<int>(c.integer("outflow.control_settle"));
+    k.spin_up = c.real("outflow.spin_up");
+    k.z_floor = spec.z_c;
+    out.control = k;
+  }
+  state.fixes.add(std::make_unique<ImaginaryWallOutflow>(out));
 }
 
 Layout build_layout(const config::CaseFile& c, const FluidProperties& fluid, double l0,
@@ -113,13 +180,18 @@ Layout build_layout(const config::CaseFile& c, const FluidProperties& fluid, dou
         {c.real("geometry.tank_length"), c.real("geometry.water_depth"), c.real("geometry.tank_height")}, walls, fluid);
   if (type == "poiseuille")
     return poiseuille_layout({c.real("geometry.channel_height"), c.real("geometry.channel_length")}, walls, fluid);
+  if (type == "open_channel") {
+    const OpenChannelSpec spec = open_channel_spec(c, *bed);
+    return open_channel_layout(spec, open_channel_geometry(spec, l0), walls, static_cast<int>(c.integer("outflow.layers")),
+                               fluid, *medium);
+  }
   if (type == "uniform_channel")
     return uniform_channel_layout({c.real("geometry.channel_length"), bed->z_b, c.real("flow.water_surface")}, walls,
                                   fluid, *medium);
   if (type == "porous_box") {
     const double phi = c.real("bed.porosity"), f = std::hypot(fluid.gx, fluid.gz);
     return porous_box_layout({c.real("geometry.channel_height"), c.real("geometry.channel_length"), phi}, walls, fluid,
-                             ergun_speed(medium->drag(0.0, phi), f));
+                             ergun_speed(medium->drag(0.0, 0.0, phi), f));
   }
   if (type == "taylor_green")
     return taylor_green_layout({c.real("geometry.box_length"), c.real("geometry.vortex_speed")}, l0, fluid);
@@ -162,9 +234,14 @@ CaseSetup set_up(const config::CaseFile& c) {
   const std::string& type = c.string("geometry.type");
   std::optional<BedClosures> bed;
   std::optional<PorousMedium> medium;
-  if (type == "uniform_channel") {
+  std::optional<OpenChannelGeometry> open;
+  if (type == "uniform_channel" || type == "open_channel") {
     bed = bed_closures(c);
     medium = PorousMedium::layered(bed->porosity, bed->drag, c.string("bed.skeleton_pressure_force") == "vertical");
+  }
+  if (type == "open_channel") {
+    open = open_channel_geometry(open_channel_spec(c, *bed), l0);
+    medium->set_inflow_zone({open->x_1, open->x_2, c.real("inflow.porosity")});
   } else if (type == "porous_box") {
     medium = PorousMedium::uniform(c.real("bed.porosity"), drag_law(c));
   }
@@ -188,13 +265,20 @@ CaseSetup set_up(const config::CaseFile& c) {
   if (bed) {
     const TurbulenceClosure t = bed->turbulence_closure(c.real("flow.water_surface"), l0);
     if (t.model != TurbulenceModel::None) s.state->turbulence = t;
+    if (c.string("flow.initial_velocity") == "inflow") {
+      if (!open)
+        throw config::CaseError({c.locate("flow.initial_velocity", "\"inflow\" needs the open channel's inflow")});
+      auto& ps = s.state->particles;
+      for (std::size_t i = 0; i < ps.size(); ++i)
+        if (ps.kind[i] == Kind::Fluid) ps.u[i] = open->inflow_velocity;
+    }
     if (c.string("flow.initial_velocity") == "column") {
       const ColumnProfile p = solve_column(column_input(c, *bed));
       auto& ps = s.state->particles;
       for (std::size_t i = 0; i < ps.size(); ++i)
         if (ps.kind[i] == Kind::Fluid) ps.u[i] = interpolate_profile(p, ps.z[i]);
     }
-    if (c.string("numerics.scheme") == "wcsph")
+    if (c.string("numerics.scheme") == "wcsph" && type == "uniform_channel")
       s.warnings.push_back(
           "with WCSPH the free flow of a uniform channel runs slower than the column model's (9 % of the surface "
           "velocity at l0 = 5 mm, 18 % at 10 mm; docs/verification.md); the isph scheme follows it within 2 to 6 %");
@@ -206,6 +290,10 @@ CaseSetup set_up(const config::CaseFile& c) {
   for (const auto& p : c.points("output.probes")) s.output.probes.push_back(p);
   s.output.case_text = c.text();
 
+  if (open) {
+    add_open_boundaries(c, open_channel_spec(c, *bed), *open, *s.state);
+    s.observers.push_back(open_channel_observer(*s.state, *open));
+  }
   if (type == "dam_break")
     s.observers.push_back({"front.csv", {"front [m]", "column_height [m]"}, [](const SimState& st) {
                              const auto f = dam_break_front(st);

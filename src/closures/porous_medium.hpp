@@ -1,7 +1,9 @@
 #pragma once
 // Where the solid skeleton is and how it drags on the fluid particles: a layered bed (the porosity
 // profile of Section 3.1 and the drag of Eq. 6 with its roughness layer) or a uniform porous block
-// (Ergun's drag everywhere).
+// (Ergun's drag everywhere). A layered bed fed by the porous inflow (Section 4.1) also has its inflow
+// zone: porosity phi_in up to X_1, a linear transition into the bed's profile from X_1 to X_2, and
+// Ergun's coefficients (c1, c2) everywhere upstream of X_2 (the modified ranges of Eq. 6).
 #include <optional>
 
 #include "closures/drag.hpp"
@@ -18,10 +20,26 @@ class PorousMedium {
   }
   static PorousMedium uniform(double phi, const DragLaw& drag) { return PorousMedium(std::nullopt, phi, drag, false); }
 
+  struct InflowZone {
+    double x1, x2;  // the transition X_1 to X_2, m
+    double phi_in;  // porosity of the inflow region and the constant-phi zone
+  };
+  void set_inflow_zone(const InflowZone& zone) { inflow_ = zone; }
+  [[nodiscard]] const std::optional<InflowZone>& inflow_zone() const { return inflow_; }
+
+  // The bed's porosity at elevation z, away from any inflow zone.
   [[nodiscard]] double porosity(double z) const { return profile_ ? (*profile_)(z) : phi_; }
-  // K_v and K_d of Eq. (6) at elevation z for porosity phi: form drag alone in the roughness layer.
-  [[nodiscard]] DragLaw::Coefficients drag(double z, double phi) const {
-    const bool roughness = profile_ && z > profile_->layers().z_t && z <= profile_->layers().z_c;
+  [[nodiscard]] double porosity(double x, double z) const {
+    if (!inflow_ || x >= inflow_->x2) return porosity(z);
+    if (x <= inflow_->x1) return inflow_->phi_in;
+    const double s = (x - inflow_->x1) / (inflow_->x2 - inflow_->x1);
+    return inflow_->phi_in + s * (porosity(z) - inflow_->phi_in);
+  }
+  // K_v and K_d of Eq. (6) at (x, z) for porosity phi: form drag alone in the roughness layer
+  // (downstream of X_2 when there is an inflow zone).
+  [[nodiscard]] DragLaw::Coefficients drag(double x, double z, double phi) const {
+    const bool roughness = profile_ && z > profile_->layers().z_t && z <= profile_->layers().z_c &&
+                           (!inflow_ || x >= inflow_->x2);
     return drag_.coefficients(phi, roughness);
   }
   [[nodiscard]] const DragLaw& drag_law() const { return drag_; }
@@ -31,6 +49,7 @@ class PorousMedium {
   PorousMedium(std::optional<PorosityProfile> profile, double phi, const DragLaw& drag, bool vertical)
       : profile_(std::move(profile)), phi_(phi), drag_(drag), vertical_skeleton_force_(vertical) {}
   std::optional<PorosityProfile> profile_;
+  std::optional<InflowZone> inflow_;
   double phi_;
   DragLaw drag_;
   bool vertical_skeleton_force_;

@@ -283,6 +283,7 @@ class Loader {
   Resolved resolve();
 
   std::vector<Diagnostic> diags;
+  std::vector<std::pair<std::string, std::string>> included_text;  // (file, text) of every include, in order
 
  private:
   struct Given {
@@ -291,6 +292,7 @@ class Loader {
   };
 
   void read_top_level(const toml::key& key, const toml::node& node);
+  void read_include(const toml::node& node);
   void read_entry(const std::string& section, const toml::key& key, const toml::node& node);
   void accept(const ParamSpec& spec, const toml::node& node, const Origin& origin, Diagnostic where);
   Applicability applicability(const ParamSpec& spec, const std::map<std::string, Applicability>& state,
@@ -305,6 +307,7 @@ class Loader {
   bool syntax_ok_ = true;
   std::map<std::string, Given, std::less<>> given_;
   std::set<std::string, std::less<>> rejected_;  // keys whose given value had errors
+  std::vector<std::string> including_;            // the files whose include is being read
 };
 
 void Loader::read_file(std::string_view text) {
@@ -316,7 +319,39 @@ void Loader::read_file(std::string_view text) {
     syntax_ok_ = false;
     return;
   }
-  for (auto&& [key, node] : root) read_top_level(key, node);
+  if (const toml::node* inc = root.get("include")) read_include(*inc);
+  for (auto&& [key, node] : root)
+    if (key.str() != "include") read_top_level(key, node);
+}
+
+// `include = "FILE"` reads FILE (relative to the including file) first, so that the including file's
+// values replace the included ones; includes nest, and a cycle is an error.
+void Loader::read_include(const toml::node& node) {
+  const auto* path_text = node.as_string();
+  if (!path_text) {
+    diags.push_back(diagnostic_at(file_, node.source(), "include", "expected the path of a case file, a string"));
+    return;
+  }
+  const std::filesystem::path path = std::filesystem::path(file_.source).parent_path() / path_text->get();
+  const std::string name = path.lexically_normal().string();
+  if (std::find(including_.begin(), including_.end(), name) != including_.end() || including_.size() > 8) {
+    diags.push_back(diagnostic_at(file_, node.source(), "include", fmt::format("{} includes itself", name)));
+    return;
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in || std::filesystem::is_directory(path)) {
+    diags.push_back(diagnostic_at(file_, node.source(), "include", fmt::format("cannot read {}", name)));
+    return;
+  }
+  std::ostringstream text;
+  text << in.rdbuf();
+  included_text.push_back({name, text.str()});
+  const Origin outer = file_;
+  file_ = {name, true};
+  including_.push_back(outer.source);
+  read_file(included_text.back().second);
+  including_.pop_back();
+  file_ = outer;
 }
 
 void Loader::read_top_level(const toml::key& key, const toml::node& node) {
@@ -565,6 +600,13 @@ CaseFile CaseFile::parse(std::string_view text, std::string source_name, const S
   c.schema_ = schema;
   c.source_ = std::move(source_name);
   c.text_ = std::string(text);
+  // The included files, commented out, so that a stored case shows everything it was made of.
+  for (const auto& [name, body] : loader.included_text) {
+    if (!c.text_.empty() && c.text_.back() != '\n') c.text_ += '\n';
+    c.text_ += fmt::format("\n# ---- included from {} ----\n", name);
+    std::istringstream lines(body);
+    for (std::string line; std::getline(lines, line);) c.text_ += "# " + line + "\n";
+  }
   c.overrides_ = overrides;
   c.values_ = std::move(resolved.values);
   c.given_ = std::move(resolved.given);

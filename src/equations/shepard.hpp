@@ -2,7 +2,8 @@
 // Shepard density filter (paper Section 5: every 30 steps): for every fluid particle a,
 //   rho_a <- sum_b (m_b/phi_b) W_ab / sum_b (m_b/(rho_b phi_b)) W_ab,
 // the kernel average of density with particle volumes V_b = m_b/(rho_b phi_b), normalised so that a
-// truncated support (free surface) does not bias it. Sums run over fluid particles, a itself included.
+// truncated support (free surface) does not bias it. Sums run over fluid and inflow particles (fluid_like),
+// a itself included.
 #include <vector>
 
 #include "equations/pair_loop.hpp"
@@ -29,7 +30,7 @@ struct ShepardSums {
   };
   Acc begin(std::uint32_t) const { return {0.0, 0.0}; }
   void interact(Acc& acc, const Pair& pr) {
-    if (ps.kind[pr.a] != Kind::Fluid || ps.kind[pr.b] != Kind::Fluid) return;
+    if (!fluid_like(ps.kind[pr.a]) || !fluid_like(ps.kind[pr.b])) return;
     const double vb = ps.m[pr.b] / ps.phi[pr.b], va = ps.m[pr.a] / ps.phi[pr.a];
     acc.num += vb * pr.W;
     acc.den += vb / ps.rho[pr.b] * pr.W;

@@ -10,8 +10,9 @@
 namespace gs {
 
 namespace {
-// Pairs of two wall particles never contribute: both are at rest and solve no momentum equation.
-bool interacts(Kind a, Kind b) { return !(a == Kind::Wall && b == Kind::Wall); }
+// Only pairs with a fluid particle contribute: wall and inflow particles solve no momentum equation,
+// and wall density changes only through fluid.
+bool interacts(Kind a, Kind b) { return a == Kind::Fluid || b == Kind::Fluid; }
 constexpr int max_blocks = 16;
 }  // namespace
 
@@ -86,8 +87,8 @@ void NeighbourList::build(ParticleSet& ps, const Domain& domain) {
   sort_by_cell(ps, domain);
   scale_.clear();
   if (scaled_) {
-    scale_.resize(n);
-    for (std::size_t i = 0; i < n; ++i) scale_[i] = std::min(max_scale_, 1.0 / std::sqrt(ps.phi[i]));
+    scale_.resize(ps.size());
+    for (std::size_t i = 0; i < ps.size(); ++i) scale_[i] = std::min(max_scale_, 1.0 / std::sqrt(ps.phi[i]));
   }
   build_pairs(ps, domain);
   build_blocks();
@@ -99,20 +100,28 @@ void NeighbourList::build(ParticleSet& ps, const Domain& domain) {
 void NeighbourList::sort_by_cell(ParticleSet& ps, const Domain& domain) {
   const std::size_t n = ps.size();
   const std::size_t ncell = static_cast<std::size_t>(ncol_) * nrow_;
+  constexpr auto removed = std::numeric_limits<std::uint32_t>::max();
   cell_of_.resize(n);
   cell_start_.assign(ncell + 1, 0);
   for (std::size_t i = 0; i < n; ++i) {
+    if (ps.kind[i] == Kind::Removed) {
+      cell_of_[i] = removed;
+      continue;
+    }
     const auto c =
         static_cast<std::uint32_t>(column_of(domain.wrap_x(ps.x[i])) * nrow_ + row_of(domain.wrap_z(ps.z[i])));
     cell_of_[i] = c;
     ++cell_start_[c + 1];
   }
   for (std::size_t c = 0; c < ncell; ++c) cell_start_[c + 1] += cell_start_[c];
-  // Stable counting sort: particles keep their relative order inside a cell (determinism).
-  order_.resize(n);
+  // Stable counting sort: particles keep their relative order inside a cell (determinism). Removed
+  // particles are left out, so the set shrinks.
+  order_.resize(cell_start_.back());
   std::vector<std::uint32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
-  for (std::size_t i = 0; i < n; ++i) order_[fill[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
+  for (std::size_t i = 0; i < n; ++i)
+    if (cell_of_[i] != removed) order_[fill[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
   ps.permute(order_, scratch_);
+  cell_of_.resize(order_.size());
   for (std::size_t c = 0; c < ncell; ++c)
     for (std::uint32_t i = cell_start_[c]; i < cell_start_[c + 1]; ++i) cell_of_[i] = static_cast<std::uint32_t>(c);
 }

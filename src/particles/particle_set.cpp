@@ -27,10 +27,10 @@ void ParticleSet::add(Kind k, double x0, double z0, double mass, double density,
 }
 
 void ParticleSet::permute(std::span<const std::uint32_t> order, std::vector<double>& scratch) {
-  const std::size_t n = order.size();
-  scratch.resize(n);
+  const std::size_t n = order.size();  // may be fewer than size(): particles left out are dropped
   for (auto* v : {&x, &z, &u, &w, &rho, &p, &m, &phi}) {
     auto& a = *v;
+    scratch.resize(n);
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i) scratch[i] = a[order[i]];
     std::swap(a, scratch);

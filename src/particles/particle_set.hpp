@@ -9,9 +9,13 @@ namespace gs {
 
 // What a particle is. Fluid particles solve the SPHAM equations and move; wall particles are
 // dynamic boundary particles (Dalrymple & Knio 2001): continuity and the equation of state, no motion.
-// Inflow and outflow kinds are reserved for the porous inflow and the imaginary-wall outflow.
-enum class Kind : std::uint8_t { Fluid = 0, Wall = 1, Inflow = 2, Outflow = 3 };
-inline constexpr const char* kind_legend = "0=fluid 1=wall 2=inflow 3=outflow";
+// Inflow particles are the porous inflow's dummies (Section 4.1): they carry a prescribed velocity
+// and pressure, move with that velocity and solve nothing. A Removed particle has left the domain
+// (it passed the outlet); the next neighbour build drops it, so no sweep ever sees one.
+enum class Kind : std::uint8_t { Fluid = 0, Wall = 1, Inflow = 2, Removed = 3 };
+inline constexpr const char* kind_legend = "0=fluid 1=wall 2=inflow";
+// Whether a particle stands for fluid as a neighbour (in kernel sums over the fluid): fluid and inflow.
+inline bool fluid_like(Kind k) { return k == Kind::Fluid || k == Kind::Inflow; }
 
 struct ParticleSet {
   // Coordinates in the vertical x-z plane of the flume: x streamwise, z upward (m).
@@ -27,7 +31,8 @@ struct ParticleSet {
   void reserve(std::size_t n);
   void shrink_to_fit();
   void add(Kind k, double x0, double z0, double mass, double density, double porosity = 1.0);
-  // Reorders every array so that new index i holds old index order[i]. scratch is reused storage.
+  // Reorders every array so that new index i holds old index order[i]; particles not in order are
+  // dropped. scratch is reused storage.
   void permute(std::span<const std::uint32_t> order, std::vector<double>& scratch);
   [[nodiscard]] std::size_t count(Kind k) const;
 };

@@ -111,6 +111,7 @@ RunSummary Runner::run(double end_time, bool progress_on_terminal) {
     if (out.snapshots) write_snapshot(*out.snapshots, state_, scheme_, out.kind);
   };
 
+  state_.fixes.setup(state_);
   scheme_.initialise(state_);
   log_.line(scheme_.summary());
   record();
@@ -134,6 +135,7 @@ RunSummary Runner::run(double end_time, bool progress_on_terminal) {
       break;
     }
     const StepInfo info = scheme_.advance(state_);
+    state_.fixes.end_of_step(state_);
     last_dt = info.dt;
     sum.min_dt = std::min(sum.min_dt, info.dt);
     sum.max_dt = std::max(sum.max_dt, info.dt);

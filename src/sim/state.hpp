@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <optional>
 
+#include "boundaries/fix.hpp"
 #include "closures/porous_medium.hpp"
 #include "closures/turbulence.hpp"
 #include "kernel/kernel.hpp"
@@ -59,8 +60,20 @@ struct SimState {
   std::optional<PorousMedium> porous;
   // The sub-particle-scale turbulence closure, if any (Section 3.3).
   std::optional<TurbulenceClosure> turbulence;
+  // Open boundaries and other fixes (boundaries/fix.hpp).
+  Fixes fixes;
   double time = 0.0;
   std::uint64_t step = 0;
 };
+
+// Rebuilds the neighbour list when the particles may have moved too far, after the fixes have added
+// or removed particles (the only moment they may). Returns whether it rebuilt: the particles were then
+// reordered (NeighbourList::last_order).
+inline bool rebuild_neighbours_if_needed(SimState& state) {
+  if (!state.neighbours.needs_rebuild()) return false;
+  state.fixes.before_neighbour_build(state);
+  state.neighbours.build(state.particles, state.domain);
+  return true;
+}
 
 }  // namespace gs

@@ -48,8 +48,8 @@ void update_porosity_and_drag(SimState& state, std::vector<double>& drag) {
       drag[i] = 0.0;
       continue;
     }
-    ps.phi[i] = medium.porosity(ps.z[i]);
-    const auto k = medium.drag(ps.z[i], ps.phi[i]);
+    ps.phi[i] = medium.porosity(ps.x[i], ps.z[i]);
+    const auto k = medium.drag(ps.x[i], ps.z[i], ps.phi[i]);
     drag[i] = k.kv + k.kd * std::hypot(ps.u[i], ps.w[i]);
   }
 }

@@ -1,0 +1,94 @@
+#include "boundaries/imaginary_wall.hpp"
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "analysis/water_level.hpp"
+#include "sim/state.hpp"
+
+namespace gs {
+
+ImaginaryWallOutflow::ImaginaryWallOutflow(const OutflowSpec& spec) : spec_(spec), height_(spec.wall_height) {
+  if (!(spec.spacing > 0.0) || spec.layers < 1 || !(spec.wall_height > 0.0))
+    throw std::invalid_argument("imaginary wall: the spacing, the layers and the wall height must be positive");
+  surface_.fill(std::numeric_limits<double>::quiet_NaN());
+  if (spec_.control) next_adjustment_ = spec_.control->interval;
+}
+
+void ImaginaryWallOutflow::before_neighbour_build(SimState& state) {
+  auto& ps = state.particles;
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    if (ps.kind[i] != Kind::Fluid || ps.x[i] <= spec_.x_out) continue;
+    ps.kind[i] = Kind::Removed;
+    mass_out_ += ps.m[i];
+    ++count_out_;
+  }
+}
+
+void ImaginaryWallOutflow::after_force(const SimState& state, double* ax, double* az) {
+  const auto& ps = state.particles;
+  const double h = state.discretisation.h, l0 = spec_.spacing, dv = l0 * l0;
+  const double rho_g = state.fluid.rho0 * std::abs(state.fluid.gz), top = spec_.z_b + height_;
+  // Rows at z_b + j l0, j = 1..rows, so that the wall's surface lies half a spacing above the top row.
+  const int rows = static_cast<int>(std::floor(height_ / l0 - 0.5 + 1e-9));
+  const std::vector<double>& scale = state.neighbours.smoothing_scale();
+  const std::size_t n = ps.size();
+  with_kernel(state.discretisation.kernel, h, [&](const auto& kernel) {
+    using Kernel = std::decay_t<decltype(kernel)>;
+#pragma omp parallel for schedule(static)
+    for (std::size_t a = 0; a < n; ++a) {
+      if (ps.kind[a] != Kind::Fluid) continue;
+      const double sa = scale.empty() ? 1.0 : scale[a];
+      const double gap = spec_.x_out - ps.x[a];
+      if (gap <= 0.0 || gap >= 2.0 * h * sa) continue;
+      const double F_o = gap / (2.0 * h * sa);
+      // The pair's smoothing length is the mean of the two, as in the pair loop (porosity 1: scale 1).
+      const double sab = 0.5 * (sa + 1.0);
+      const Kernel k(h * sab, kernel.inv_h / sab);
+      const double reach = k.support();
+      const int j_lo = std::max(1, static_cast<int>(std::floor((ps.z[a] - reach - spec_.z_b) / l0)));
+      const int j_hi = std::min(rows, static_cast<int>(std::ceil((ps.z[a] + reach - spec_.z_b) / l0)));
+      double sx = 0.0, sz = 0.0;
+      for (int c = 0; c < spec_.layers; ++c) {
+        const double dx = ps.x[a] - (spec_.x_out + (c + 0.5) * l0);
+        if (dx * dx >= reach * reach) break;
+        for (int j = j_lo; j <= j_hi; ++j) {
+          const double z_o = spec_.z_b + j * l0, dz = ps.z[a] - z_o;
+          const double r2 = dx * dx + dz * dz;
+          if (r2 >= reach * reach) continue;
+          const double f = k.F(std::sqrt(r2)) * (ps.p[a] + rho_g * (top - z_o));
+          sx += f * dx;
+          sz += f * dz;
+        }
+      }
+      const double c = -F_o * dv / ps.rho[a];  // Eq. (8)
+      ax[a] += c * sx;
+      az[a] += c * sz;
+    }
+  });
+}
+
+void ImaginaryWallOutflow::end_of_step(SimState& state) {
+  if (!spec_.control || frozen_ || state.time < next_adjustment_) return;
+  next_adjustment_ += spec_.control->interval;
+  adjust(state);
+}
+
+void ImaginaryWallOutflow::adjust(SimState& state) {
+  const OutflowControl& c = *spec_.control;
+  const double previous_depth = surface_[1];
+  const double x[3] = {c.x_l, c.x_m, c.x_r};
+  for (int k = 0; k < 3; ++k) surface_[k] = water_level(state, x[k], c.z_floor);
+  const double drop = surface_[0] - surface_[2];
+  height_ = std::max(spec_.spacing, height_ + c.gain * drop);
+  const bool steady = std::abs(drop) < c.tolerance && std::isfinite(previous_depth) &&
+                      std::abs(surface_[1] - previous_depth) < c.tolerance;
+  steady_ = steady ? steady_ + 1 : 0;
+  if (steady_ >= c.settle || state.time >= c.spin_up) {
+    frozen_ = true;
+    frozen_at_ = state.time;
+  }
+}
+
+}  // namespace gs

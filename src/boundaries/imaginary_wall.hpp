@@ -1,0 +1,74 @@
+#pragma once
+// The imaginary-wall outflow of Section 4.2. Beyond the outlet line X_out stand `layers` columns of
+// fixed imaginary particles at spacing l0 (volume l0^2, porosity 1) from the bottom z_b up to the wall
+// height H_ow, with hydrostatic pressure P_o = rho0 g (z_b + H_ow - z_o). They act only on the pressure
+// gradient of the fluid particles a within 2 h_a of X_out, Eq. (8):
+//   Xi_a = - sum_o (1/rho_a) F_o dV_o grad_a W_ao (P_a + P_o),   F_o = (X_out - x_a) / (2 h_a),
+// so that the wall's weight fades to nothing as a particle reaches the line; particles past X_out
+// leave the domain (Kind::Removed at the next neighbour build) and their mass is counted.
+//
+// H_ow is fixed (the paper tunes it by trial to 90-100 % of the experimental depth), or adjusted
+// during a spin-up (OutflowControl): every interval the wall rises by gain times the drop of the
+// water surface from X_l to X_r (the surface is parallel to the bed when the drop vanishes); it
+// freezes once the drop and the depth at X_m have stayed within tolerance for `settle` intervals, or
+// at the end of the spin-up.
+#include <array>
+#include <cstddef>
+#include <optional>
+
+#include "boundaries/fix.hpp"
+
+namespace gs {
+
+struct OutflowControl {
+  double x_l = 0.0, x_m = 0.0, x_r = 0.0;  // sections of the measuring zone, m
+  double interval = 1.0;                   // s between adjustments
+  double gain = 0.5;                       // wall rise per unit surface drop
+  double tolerance = 0.002;                // drop and depth change counted as steady, m
+  int settle = 3;                          // steady intervals in a row before freezing
+  double spin_up = 25.0;                   // s: freeze at the latest then
+  double z_floor = 0.0;                    // the water level is searched above this (the crest)
+};
+
+struct OutflowSpec {
+  double x_out = 0.0;        // the outlet line X_out, m
+  double z_b = 0.0;          // the rigid bottom, m
+  double wall_height = 0.0;  // H_ow above z_b, m (the start value when controlled)
+  double spacing = 0.0;      // l0
+  int layers = 3;
+  std::optional<OutflowControl> control;
+};
+
+class ImaginaryWallOutflow final : public Fix {
+ public:
+  explicit ImaginaryWallOutflow(const OutflowSpec& spec);
+  [[nodiscard]] std::string_view name() const override { return "imaginary_wall_outflow"; }
+  void before_neighbour_build(SimState& state) override;
+  void after_force(const SimState& state, double* ax, double* az) override;
+  void end_of_step(SimState& state) override;
+
+  [[nodiscard]] double wall_height() const { return height_; }
+  [[nodiscard]] bool frozen() const { return !spec_.control || frozen_; }
+  // When the controlled wall froze (negative while it is still adjusted).
+  [[nodiscard]] double frozen_at() const { return frozen_at_; }
+  [[nodiscard]] double mass_out() const { return mass_out_; }
+  [[nodiscard]] std::size_t particles_out() const { return count_out_; }
+  // The water surface at X_l, X_m, X_r of the last adjustment (controlled walls only; NaN before the first).
+  [[nodiscard]] const std::array<double, 3>& surface() const { return surface_; }
+  [[nodiscard]] const OutflowSpec& spec() const { return spec_; }
+
+ private:
+  void adjust(SimState& state);
+
+  OutflowSpec spec_;
+  double height_;
+  double mass_out_ = 0.0;
+  std::size_t count_out_ = 0;
+  bool frozen_ = false;
+  double frozen_at_ = -1.0;
+  double next_adjustment_ = 0.0;
+  int steady_ = 0;
+  std::array<double, 3> surface_;
+};
+
+}  // namespace gs
