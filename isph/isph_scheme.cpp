@@ -80,10 +80,7 @@ StepInfo IsphScheme::advance(SimState& state) {
   auto& ps = state.particles;
   auto& nl = state.neighbours;
   times_.start();
-  if (nl.needs_rebuild()) {
-    nl.build(ps, state.domain);
-    stress_.permute(nl.last_order());
-  }
+  if (rebuild_neighbours_if_needed(state)) stress_.permute(nl.last_order());
   const std::size_t n = ps.size();
   resize(n);
   if (state.porous)
@@ -94,6 +91,7 @@ StepInfo IsphScheme::advance(SimState& state) {
 
   // 1-2. Forces without pressure at t^n, and the time step.
   sweep_forces(state);
+  state.fixes.after_force(state, ax_.data(), az_.data());
   times_.mark(Phase::Rates);
   double umax2 = 0.0, amax2 = 0.0;
 #pragma omp parallel for schedule(static) reduction(max : umax2, amax2)
@@ -141,6 +139,11 @@ StepInfo IsphScheme::advance(SimState& state) {
 #pragma omp parallel for schedule(static) reduction(max : speed2, moved2) reduction(&& : finite)
   for (std::size_t i = 0; i < n; ++i) {
     const double x = ps.x[i], z = ps.z[i];
+    if (ps.kind[i] == Kind::Inflow) {  // prescribed velocity and pressure
+      ps.x[i] = x + dt * ps.u[i];
+      moved2 = std::max(moved2, dt * dt * ps.u[i] * ps.u[i]);
+      continue;
+    }
     ps.p[i] = proj.pressure(x, z);
     if (ps.kind[i] != Kind::Fluid) continue;
     const double c = dt / (rho0 * (1.0 + dt * drag_[i]));

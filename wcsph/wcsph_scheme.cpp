@@ -21,6 +21,7 @@ void WcsphScheme::initialise(SimState& state) {
 }
 
 void WcsphScheme::apply_eos(ParticleSet& ps, std::size_t i) const {
+  if (ps.kind[i] == Kind::Inflow) return;  // prescribed pressure and density
   if (params_.clamp_wall_density && ps.kind[i] == Kind::Wall && ps.rho[i] < eos_.rho0) ps.rho[i] = eos_.rho0;
   ps.p[i] = eos_.pressure(ps.rho[i]);
 }
@@ -83,6 +84,7 @@ void WcsphScheme::sweep_rates(SimState& state) {
     stress_.finish_sweep(state);
   }
   if (params_.hydrostatic_split_level) add_hydrostatic_force(state);
+  state.fixes.after_force(state, ax_.data(), az_.data());
   rates_preset_ = false;
 }
 
@@ -123,8 +125,7 @@ StepInfo WcsphScheme::advance(SimState& state) {
   auto& ps = state.particles;
   auto& nl = state.neighbours;
   times_.start();
-  if (nl.needs_rebuild()) {
-    nl.build(ps, state.domain);
+  if (rebuild_neighbours_if_needed(state)) {
     rates_preset_ = false;  // the particles were reordered
     stress_.permute(nl.last_order());
   }
@@ -162,8 +163,12 @@ StepInfo WcsphScheme::advance(SimState& state) {
     u0_[i] = ps.u[i];
     w0_[i] = ps.w[i];
     rho0_[i] = ps.rho[i];
-    ps.rho[i] += half * drho_[i];
-    apply_eos(ps, i);
+    if (ps.kind[i] == Kind::Inflow) {
+      ps.x[i] += half * ps.u[i];  // prescribed velocity, pressure and density
+    } else {
+      ps.rho[i] += half * drho_[i];
+      apply_eos(ps, i);
+    }
     if (ps.kind[i] == Kind::Fluid) {
       const double drag = porous ? 1.0 / (1.0 + half * drag_[i]) : 1.0;
       ps.x[i] += half * ps.u[i];
@@ -184,6 +189,12 @@ StepInfo WcsphScheme::advance(SimState& state) {
   const double rho_ref = state.fluid.rho0;
 #pragma omp parallel for schedule(static) reduction(max : moved2, speed2, drho_max) reduction(&& : finite)
   for (std::size_t i = 0; i < n; ++i) {
+    if (ps.kind[i] == Kind::Inflow) {
+      ps.x[i] = x0_[i] + dt * u0_[i];
+      moved2 = std::max(moved2, u0_[i] * u0_[i]);
+      preset_rates(state, i);
+      continue;
+    }
     ps.rho[i] = rho0_[i] + dt * drho_[i];
     finite = finite && std::isfinite(ps.rho[i]);
     apply_eos(ps, i);
