@@ -8,9 +8,14 @@
 //   after_force(state, ax, az)    after the scheme's pair forces, before it integrates: a fix adds
 //                                 accelerations of fluid particles;
 //   end_of_step(state)            after the particles moved and the time advanced.
+// A fix with state of its own (counters, a controller) saves it in checkpoints and loads it back
+// after set-up has built the fix afresh.
 #include <memory>
+#include <string>
 #include <string_view>
 #include <vector>
+
+#include "io/checkpoint.hpp"
 
 namespace gs {
 
@@ -28,6 +33,8 @@ class Fix {
     (void)az;
   }
   virtual void end_of_step(SimState& state) { (void)state; }
+  virtual void save(io::CheckpointWriter& w) const { (void)w; }
+  virtual void load(const io::CheckpointReader& r) { (void)r; }
 };
 
 // The fixes of a state, called in the order they were added.
@@ -47,6 +54,16 @@ class Fixes {
   void end_of_step(SimState& state) {
     for (auto& f : fixes_) f->end_of_step(state);
   }
+  // Each fix in a section named by its position and name, so that no fix reads another's data.
+  void save(io::CheckpointWriter& w) const {
+    for (std::size_t k = 0; k < fixes_.size(); ++k) {
+      io::CheckpointWriter section = w.section(section_name(k));
+      fixes_[k]->save(section);
+    }
+  }
+  void load(const io::CheckpointReader& r) {
+    for (std::size_t k = 0; k < fixes_.size(); ++k) fixes_[k]->load(r.section(section_name(k)));
+  }
   // The first fix of type T, or nullptr.
   template <class T>
   [[nodiscard]] T* find() const {
@@ -56,6 +73,9 @@ class Fixes {
   }
 
  private:
+  [[nodiscard]] std::string section_name(std::size_t k) const {
+    return std::to_string(k) + "_" + std::string(fixes_[k]->name());
+  }
   std::vector<std::unique_ptr<Fix>> fixes_;
 };
 

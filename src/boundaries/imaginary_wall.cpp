@@ -1,5 +1,6 @@
 #include "boundaries/imaginary_wall.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -89,6 +90,31 @@ void ImaginaryWallOutflow::adjust(SimState& state) {
     frozen_ = true;
     frozen_at_ = state.time;
   }
+}
+
+void ImaginaryWallOutflow::save(io::CheckpointWriter& w) const {
+  w.real("wall_height", height_);
+  w.real("mass_out", mass_out_);
+  w.count("count_out", count_out_);
+  w.count("frozen", frozen_ ? 1 : 0);
+  w.real("frozen_at", frozen_at_);
+  w.real("next_adjustment", next_adjustment_);
+  w.count("steady", static_cast<std::uint64_t>(steady_));
+  w.reals("surface", surface_);
+}
+
+void ImaginaryWallOutflow::load(const io::CheckpointReader& r) {
+  height_ = r.real("wall_height");
+  mass_out_ = r.real("mass_out");
+  count_out_ = r.count("count_out");
+  frozen_ = r.count("frozen") != 0;
+  frozen_at_ = r.real("frozen_at");
+  next_adjustment_ = r.real("next_adjustment");
+  steady_ = static_cast<int>(r.count("steady"));
+  const std::vector<double> surface = r.reals("surface");
+  if (surface.size() != surface_.size())
+    throw std::runtime_error(r.path().string() + ": the imaginary wall's surface levels are not three values");
+  std::copy(surface.begin(), surface.end(), surface_.begin());
 }
 
 }  // namespace gs

@@ -46,6 +46,9 @@ class ImaginaryWallOutflow final : public Fix {
   void before_neighbour_build(SimState& state) override;
   void after_force(const SimState& state, double* ax, double* az) override;
   void end_of_step(SimState& state) override;
+  // The outflow counts, the wall height and its controller.
+  void save(io::CheckpointWriter& w) const override;
+  void load(const io::CheckpointReader& r) override;
 
   [[nodiscard]] double wall_height() const { return height_; }
   [[nodiscard]] bool frozen() const { return !spec_.control || frozen_; }

@@ -54,4 +54,18 @@ void PorousInflow::before_neighbour_build(SimState& state) {
   }
 }
 
+void PorousInflow::save(io::CheckpointWriter& w) const {
+  w.real("mass_in", mass_in_);
+  w.real("mass_back", mass_back_);
+  w.count("count_in", count_in_);
+  w.count("count_back", count_back_);
+}
+
+void PorousInflow::load(const io::CheckpointReader& r) {
+  mass_in_ = r.real("mass_in");
+  mass_back_ = r.real("mass_back");
+  count_in_ = r.count("count_in");
+  count_back_ = r.count("count_back");
+}
+
 }  // namespace gs

@@ -38,6 +38,9 @@ class PorousInflow final : public Fix {
   void before_neighbour_build(SimState& state) override;
   // The velocity of the dummies and of any fluid in the inflow region for the next step.
   void end_of_step(SimState& state) override;
+  // The mass and particle counts (the dummies themselves are particles of the state).
+  void save(io::CheckpointWriter& w) const override;
+  void load(const io::CheckpointReader& r) override;
 
   [[nodiscard]] const InflowSpec& spec() const { return spec_; }
   [[nodiscard]] double mass_in() const { return mass_in_; }

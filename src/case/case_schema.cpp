@@ -73,7 +73,8 @@ void bed_section(config::Schema& s) {
       .when("geometry.type", porous_bed);
   s.real("bed.interface_centre", 0.0, "m",
          "centre z_m of the porosity interface layer; when not given, z_t + (z_c - z_t)/2")
-      .when("geometry.type", porous_bed);
+      .when("geometry.type", porous_bed)
+      .derived();
   s.real("bed.interface_fraction", 0.5, "-",
          "thickness of the porosity interface layer over z_c - z_t (paper: 0.5); below 1, so that splines fit",
          Range{}.above(0).below(1))
@@ -81,11 +82,13 @@ void bed_section(config::Schema& s) {
   s.real("bed.spline_trough", 0.0, "m",
          "half-width r_t of the spline rounding the lower corner; when not given, the largest that fits",
          Range{}.at_least(0))
-      .when("geometry.type", porous_bed);
+      .when("geometry.type", porous_bed)
+      .derived();
   s.real("bed.spline_crest", 0.0, "m",
          "half-width r_c of the spline rounding the upper corner; when not given, the largest that fits",
          Range{}.at_least(0))
-      .when("geometry.type", porous_bed);
+      .when("geometry.type", porous_bed)
+      .derived();
   s.real("bed.porosity", 0.22, "-",
          "porosity phi0 of the bed below the trough (paper: 0.22), or of the whole porous box",
          Range{}.above(0).below(1))
@@ -253,6 +256,10 @@ void numerics_section(config::Schema& s) {
   s.real("numerics.force_number", 0.25, "-", "coefficient of the body-force time-step limit",
          Range{}.above(0).at_most(1));
   s.real("numerics.max_time_step", 1.0, "s", "upper bound of the time step", Range{}.above(0));
+  s.real("numerics.max_density_variation", 0.2, "-",
+         "the run stops as unstable once |rho/rho0 - 1| of a fluid particle exceeds this",
+         Range{}.above(0))
+      .when("numerics.scheme", {"wcsph"});
   s.real("numerics.neighbour_skin", 0.1, "-",
          "extra neighbour-search radius as a fraction of the support; the list is rebuilt once particles may have "
          "moved half of it",
@@ -276,7 +283,8 @@ void wcsph_section(config::Schema& s) {
             "below wcsph.hydrostatic_split_level the pressure term sees P less the hydrostatic increment, which "
             "acts as a body force instead (an exact split that cuts the lattice's pressure shear stress; not in "
             "the paper, docs/model-choices.md)");
-  s.real("wcsph.hydrostatic_split_level", 0.0, "m", "level z_s of the hydrostatic split (needed when it is on)");
+  s.real("wcsph.hydrostatic_split_level", 0.0, "m", "level z_s of the hydrostatic split (needed when it is on)")
+      .derived();
   s.real("wcsph.density_diffusion", 0.0, "-",
          "delta of the density diffusion term of delta-SPH (Molteni & Colagrossi 2009), typically 0.1; not in "
          "the paper; with a hydrostatic split it smooths only the density's deviation from hydrostatic; 0: off",
@@ -314,6 +322,10 @@ void output_section(config::Schema& s) {
          "simulated time between rows of diagnostics.csv, probes.csv and front.csv (0: every time step)",
          Range{}.at_least(0));
   s.points("output.probes", "m", "pressure probes, a list of [x, z] points");
+  s.real("output.checkpoint_interval", 300.0, "s",
+         "wall-clock time between checkpoints (checkpoint.h5, also written at the end and on an interrupt), from "
+         "which `gravelsph run --resume RUN` continues a killed run exactly; 0: none",
+         Range{}.at_least(0));
 }
 
 config::Schema make_schema() {

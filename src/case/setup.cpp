@@ -122,6 +122,8 @@ void check_consistency(const config::CaseFile& c) {
   if (!errors.empty()) throw config::CaseError(std::move(errors));
 }
 
+}  // namespace
+
 OpenChannelSpec open_channel_spec(const config::CaseFile& c, const BedClosures& bed) {
   OpenChannelSpec s;
   s.z_b = bed.z_b;
@@ -139,6 +141,8 @@ OpenChannelSpec open_channel_spec(const config::CaseFile& c, const BedClosures& 
   s.zone_end = c.real("analysis.zone_end");
   return s;
 }
+
+namespace {
 
 // The porous inflow and the imaginary-wall outflow of an open channel.
 void add_open_boundaries(const config::CaseFile& c, const OpenChannelSpec& spec, const OpenChannelGeometry& g,
@@ -287,6 +291,9 @@ CaseSetup set_up(const config::CaseFile& c) {
   s.end_time = c.real("numerics.end_time");
   s.output.snapshot_interval = c.real("output.snapshot_interval");
   s.output.diagnostics_interval = c.real("output.diagnostics_interval");
+  s.output.checkpoint_interval = c.real("output.checkpoint_interval");
+  if (c.applies("numerics.max_density_variation"))
+    s.stability.max_density_variation = c.real("numerics.max_density_variation");
   for (const auto& p : c.points("output.probes")) s.output.probes.push_back(p);
   s.output.case_text = c.text();
 

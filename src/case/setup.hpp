@@ -5,7 +5,9 @@
 #include <string>
 #include <vector>
 
+#include "closures/bed_closures.hpp"
 #include "config/case_file.hpp"
+#include "geometry/open_channel.hpp"
 #include "sim/runner.hpp"
 
 namespace gs {
@@ -14,6 +16,7 @@ struct CaseSetup {
   std::unique_ptr<SimState> state;
   std::unique_ptr<PressureScheme> scheme;
   OutputPlan output;
+  StabilityLimits stability;
   std::vector<Observer> observers;
   double end_time = 0.0;
   double reference_speed = 0.0;
@@ -27,5 +30,9 @@ struct CaseSetup {
 CaseSetup set_up(const config::CaseFile& c);
 
 FluidProperties fluid_properties(const config::CaseFile& c);
+
+// The open channel's levels, discharge and proportions from [bed], [flow], [inflow], [geometry] and
+// [analysis] (geometry.type = "open_channel").
+OpenChannelSpec open_channel_spec(const config::CaseFile& c, const BedClosures& bed);
 
 }  // namespace gs

@@ -1,7 +1,10 @@
 // gravelsph: SPH for turbulent open-channel flow over and within porous gravel beds.
 //   gravelsph check CASE [--set key=value]...
 //   gravelsph run CASE [--out DIR] [--threads N] [--set key=value]... [--overwrite]
+//   gravelsph run --resume RUN [--threads N] [--set numerics.end_time=T]
 //   gravelsph column CASE [--discharge q] [--out FILE] [--cells N]
+//   gravelsph analyse RUN [--reference CSV] [--from T0] [--to T1]
+//   gravelsph report RUN [--reference CSV] [--from T0] [--to T1]
 //   gravelsph params      (the parameter reference, Markdown)
 #include <fmt/format.h>
 #include <omp.h>
@@ -11,10 +14,12 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <sstream>
 
 #include "case/bed_setup.hpp"
 #include "case/case_schema.hpp"
 #include "case/setup.hpp"
+#include "cli/commands.hpp"
 #include "column/column_model.hpp"
 #include "config/case_file.hpp"
 #include "io/csv_writer.hpp"
@@ -102,27 +107,76 @@ bool is_worker_rank(const gs::config::CaseFile& c) {
   return gs::mesh::petsc_rank() != 0;
 }
 
+// What `run` is asked to do: a case into a new folder, or the continuation of a run folder.
+struct RunArgs {
+  CaseArgs case_args;
+  std::string out;
+  int threads = 0;
+  bool overwrite = false;
+  std::string resume;  // run folder; empty: a new run
+};
+
+fs::path checkpoint_of(const fs::path& run_folder) { return run_folder / "checkpoint.h5"; }
+
+std::string read_text(const fs::path& p) {
+  std::ifstream f(p);
+  if (!f) throw std::runtime_error("cannot read " + p.string());
+  std::ostringstream text;
+  text << f.rdbuf();
+  return text.str();
+}
+
+// The case of a run to continue: its resolved.toml, which holds every parameter (its case.toml may
+// include a file that cannot be found from the folder). Only what leaves the steps as they were may
+// be overridden: the end time and the checkpoint interval.
+gs::config::CaseFile resumed_case(const fs::path& dir, const std::vector<std::string>& overrides) {
+  for (const auto& o : overrides) {
+    std::string key = o.substr(0, o.find('='));
+    key.erase(key.find_last_not_of(" \t") + 1);
+    key.erase(0, key.find_first_not_of(" \t"));
+    if (key != "numerics.end_time" && key != "output.checkpoint_interval")
+      throw std::invalid_argument(fmt::format(
+          "--resume: --set {} would change the run it continues; only numerics.end_time and "
+          "output.checkpoint_interval may be set",
+          key));
+  }
+  if (!fs::exists(checkpoint_of(dir)))
+    throw std::runtime_error(fmt::format(
+        "{} holds no checkpoint.h5: the run stopped before its first checkpoint, or ran with "
+        "output.checkpoint_interval = 0",
+        dir.string()));
+  return gs::config::CaseFile::load(dir / "resolved.toml", gs::case_schema(), overrides);
+}
+
+void set_up_runner(gs::Runner& runner, const gs::CaseSetup& s, const RunArgs& a) {
+  runner.set_stability_limits(s.stability);
+  if (!a.resume.empty()) runner.resume_from(checkpoint_of(a.resume));
+}
+
 // A rank other than the first: the same steps (the solves are collective), no output.
-int run_worker(gs::CaseSetup& s) {
+int run_worker(gs::CaseSetup& s, const RunArgs& a) {
   gs::io::Log quiet;
   quiet.silence();
   s.output.dir.clear();
   s.output.probes.clear();
   gs::Runner runner(*s.state, *s.scheme, s.output, quiet);
+  set_up_runner(runner, s, a);
   runner.run(s.end_time, false);
   return 0;
 }
 
-int run_writer(const CaseArgs& a, const gs::config::CaseFile& c, gs::CaseSetup& s, const std::string& out,
-               bool overwrite);
+int run_writer(const RunArgs& a, const gs::config::CaseFile& c, gs::CaseSetup& s);
 
-int run(const CaseArgs& a, const std::string& out, int threads, bool overwrite) {
-  const auto c = gs::config::CaseFile::load(a.file, gs::case_schema(), a.overrides);
+int run(const RunArgs& a) {
+  if (a.case_args.file.empty() == a.resume.empty())
+    throw std::invalid_argument("run: give a case file, or --resume RUN to continue a run");
+  const auto c = a.resume.empty() ? gs::config::CaseFile::load(a.case_args.file, gs::case_schema(), a.case_args.overrides)
+                                  : resumed_case(a.resume, a.case_args.overrides);
   auto s = gs::set_up(c);
-  if (threads > 0) omp_set_num_threads(threads);
+  if (a.threads > 0) omp_set_num_threads(a.threads);
   try {
-    if (is_worker_rank(c)) return run_worker(s);
-    return run_writer(a, c, s, out, overwrite);
+    if (is_worker_rank(c)) return run_worker(s, a);
+    return run_writer(a, c, s);
   } catch (const std::exception& e) {
     if (launched_ranks() == 1) throw;
     // The other ranks wait in a collective solve: stop them all.
@@ -132,16 +186,27 @@ int run(const CaseArgs& a, const std::string& out, int threads, bool overwrite) 
   }
 }
 
-int run_writer(const CaseArgs& a, const gs::config::CaseFile& c, gs::CaseSetup& s, const std::string& out,
-               bool overwrite) {
+int run_writer(const RunArgs& a, const gs::config::CaseFile& c, gs::CaseSetup& s) {
   const int nthreads = omp_get_max_threads();
-  const fs::path dir = gs::io::choose_run_folder(out, c.string("case.name"), overwrite);
-  write_text(dir / "case.toml", c.text());
-  write_text(dir / "resolved.toml", c.resolved_toml());
+  fs::path dir;
+  if (a.resume.empty()) {
+    dir = gs::io::choose_run_folder(a.out, c.string("case.name"), a.overwrite);
+    write_text(dir / "case.toml", c.text());
+    write_text(dir / "resolved.toml", c.resolved_toml());
+  } else {
+    dir = a.resume;
+    // The snapshots keep the case as given; resolved.toml takes a new end time, for a later resume.
+    s.output.case_text = read_text(dir / "case.toml");
+    for (const auto& o : a.case_args.overrides) s.output.case_text += "# resumed with --set " + o + "\n";
+    if (!a.case_args.overrides.empty()) write_text(dir / "resolved.toml", c.resolved_toml());
+  }
 
   gs::io::Log log;
   log.open(dir / "log.txt");
-  log.line(fmt::format("gravelsph {}: case {} ({})", GRAVELSPH_VERSION, a.file, c.string("case.name")));
+  if (a.resume.empty())
+    log.line(fmt::format("gravelsph {}: case {} ({})", GRAVELSPH_VERSION, a.case_args.file, c.string("case.name")));
+  else
+    log.line(fmt::format("gravelsph {}: resuming {} ({})", GRAVELSPH_VERSION, dir.string(), c.string("case.name")));
   log.line(fmt::format("{}; {}", s.description, particle_counts(s.state->particles)));
   log.line(fmt::format("l0 = {:.4g} m, h = {:.4g} m, end time {:.4g} s, {} threads, output to {}",
                        s.state->discretisation.l0, s.state->discretisation.h, s.end_time, nthreads, dir.string()));
@@ -149,6 +214,7 @@ int run_writer(const CaseArgs& a, const gs::config::CaseFile& c, gs::CaseSetup& 
   s.output.dir = dir;
   gs::Runner runner(*s.state, *s.scheme, s.output, log);
   for (auto& o : s.observers) runner.add_observer(std::move(o));
+  set_up_runner(runner, s, a);
   gs::install_stop_handler();
   gs::RunSummary r;
   try {
@@ -214,17 +280,27 @@ int column(const CaseArgs& a, double discharge, const std::string& out, int cell
 int main(int argc, char** argv) {
   CLI::App app{"gravelsph: SPH of turbulent open-channel flow over and within porous gravel beds"};
   app.require_subcommand(1);
-  CaseArgs check_args, run_args;
-  std::string out;
-  int threads = 0;
-  bool overwrite = false;
+  CaseArgs check_args;
+  RunArgs run_args;
   auto* check_cmd = app.add_subcommand("check", "validate a case file without running it");
   add_case_args(check_cmd, check_args);
-  auto* run_cmd = app.add_subcommand("run", "run a case");
-  add_case_args(run_cmd, run_args);
-  run_cmd->add_option("--out", out, "run folder (default runs/<case.name>, numbered if taken)");
-  run_cmd->add_option("--threads", threads, "OpenMP threads (default: all cores)")->check(CLI::PositiveNumber);
-  run_cmd->add_flag("--overwrite", overwrite, "replace an existing run folder");
+  auto* run_cmd = app.add_subcommand("run", "run a case, or continue a run from its checkpoint");
+  auto* case_opt = run_cmd->add_option("CASE", run_args.case_args.file, "case file (TOML)")->check(CLI::ExistingFile);
+  run_cmd->add_option("--set", run_args.case_args.overrides,
+                      "override a case parameter: section.key=value (TOML value)");
+  auto* out_opt =
+      run_cmd->add_option("--out", run_args.out, "run folder (default runs/<case.name>, numbered if taken)");
+  run_cmd->add_option("--threads", run_args.threads, "OpenMP threads (default: all cores)")
+      ->check(CLI::PositiveNumber);
+  auto* overwrite_opt = run_cmd->add_flag("--overwrite", run_args.overwrite, "replace an existing run folder");
+  run_cmd
+      ->add_option("--resume", run_args.resume,
+                   "continue the run in this folder from its checkpoint.h5, to its end time or a new one "
+                   "(--set numerics.end_time=T)")
+      ->check(CLI::ExistingDirectory)
+      ->excludes(case_opt)
+      ->excludes(out_opt)
+      ->excludes(overwrite_opt);
   auto* params_cmd = app.add_subcommand("params", "print the reference of every case parameter (Markdown)");
   CaseArgs column_args;
   double discharge = 0.0;
@@ -239,12 +315,28 @@ int main(int argc, char** argv) {
   column_cmd->add_option("--out", column_out, "CSV file of the profile (default <case.name>_column.csv)");
   column_cmd->add_option("--cells", cells, "grid cells between the bottom and the surface")
       ->check(CLI::Range(10, 1000000));
+  gs::cli::AnalyseOptions analyse_options;
+  auto add_analysis_args = [&](CLI::App* cmd) {
+    cmd->add_option("RUN", analyse_options.run, "run folder")->required()->check(CLI::ExistingDirectory);
+    cmd->add_option("--reference", analyse_options.reference,
+                    "measured profile, CSV with columns z [m], u [m/s] and optionally dudz [1/s] (default: the "
+                    "column model at the run's own depth)")
+        ->check(CLI::ExistingFile);
+    cmd->add_option("--from", analyse_options.window_start, "start of the averaging window, s (default: the case's)");
+    cmd->add_option("--to", analyse_options.window_end, "end of the averaging window, s (default: the case's)");
+  };
+  auto* analyse_cmd = app.add_subcommand("analyse", "analyse an open-channel run's measuring zone (Section 5)");
+  add_analysis_args(analyse_cmd);
+  auto* report_cmd = app.add_subcommand("report", "write a run's report with figures (analyses it first)");
+  add_analysis_args(report_cmd);
   CLI11_PARSE(app, argc, argv);
 
   try {
     if (*check_cmd) return check(check_args);
-    if (*run_cmd) return run(run_args, out, threads, overwrite);
+    if (*run_cmd) return run(run_args);
     if (*column_cmd) return column(column_args, discharge, column_out, cells);
+    if (*analyse_cmd) return gs::cli::analyse(analyse_options);
+    if (*report_cmd) return gs::cli::report(analyse_options);
     if (*params_cmd) {
       std::cout << gs::parameter_reference();
       return 0;

@@ -684,6 +684,10 @@ std::string CaseFile::resolved_toml() const {
     for (const auto& p : schema_.params()) {
       const auto it = values_.find(p.key);
       if (p.section() != section || it == values_.end()) continue;
+      if (p.derived_when_absent && !given_.contains(p.key)) {
+        lines += fmt::format("# {}: not given, derived\n", p.name());
+        continue;
+      }
       lines +=
           fmt::format("{} = {}{}\n", p.name(), toml_literal(it->second), given_.contains(p.key) ? "" : "  # default");
     }

@@ -64,10 +64,17 @@ struct ParamSpec {
   Range range;                         // numeric ranges
   std::vector<std::string> allowed;    // String: allowed values (empty = any)
   std::optional<Condition> condition;
+  // Its default stands for "derived when not given" (the set-up checks CaseFile::given): a resolved
+  // listing leaves it out unless given, so that reading the listing back derives it again.
+  bool derived_when_absent = false;
 
   // Makes the parameter conditional; the condition key must be a String
   // parameter declared earlier. Returns *this for chaining.
   ParamSpec& when(std::string key, std::vector<std::string> values);
+  ParamSpec& derived() {
+    derived_when_absent = true;
+    return *this;
+  }
 
   std::string_view section() const;  // "numerics" for "numerics.cfl"
   std::string_view name() const;     // "cfl" for "numerics.cfl"

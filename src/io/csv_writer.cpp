@@ -6,13 +6,64 @@
 
 namespace gs::io {
 
+namespace {
+
+std::string header_line(const std::vector<std::string>& header) {
+  std::string line;
+  for (std::size_t i = 0; i < header.size(); ++i) line += (i ? "," : "") + header[i];
+  return line;
+}
+
+}  // namespace
+
+CsvWriter::CsvWriter(const std::filesystem::path& file, std::size_t columns, std::ios::openmode mode)
+    : path_(file), out_(file, mode), columns_(columns) {
+  if (!out_) throw std::runtime_error(fmt::format("cannot write {}", file.string()));
+}
+
 CsvWriter::CsvWriter(const std::filesystem::path& file, const std::vector<std::string>& header,
                      const std::string& comment)
-    : path_(file), out_(file), columns_(header.size()) {
-  if (!out_) throw std::runtime_error(fmt::format("cannot write {}", file.string()));
+    : CsvWriter(file, header.size(), std::ios::out | std::ios::trunc) {
   if (!comment.empty()) out_ << "# " << comment << '\n';
-  for (std::size_t i = 0; i < header.size(); ++i) out_ << (i ? "," : "") << header[i];
-  out_ << '\n' << std::flush;
+  out_ << header_line(header) << '\n' << std::flush;
+}
+
+CsvWriter CsvWriter::continued(const std::filesystem::path& file, const std::vector<std::string>& header,
+                               std::size_t rows) {
+  std::ifstream in(file);
+  if (!in) throw std::runtime_error(fmt::format("cannot read {} to continue it", file.string()));
+  std::string kept, line;
+  bool in_header = true;
+  std::size_t found = 0;
+  while ((in_header || found < rows) && std::getline(in, line)) {
+    if (in_header && !line.empty() && line.front() == '#') {
+      kept += line + '\n';
+      continue;
+    }
+    if (in_header) {
+      if (line != header_line(header))
+        throw std::runtime_error(fmt::format("{}: its columns are not those of this run", file.string()));
+      in_header = false;
+    } else {
+      ++found;
+    }
+    kept += line + '\n';
+  }
+  if (in_header) throw std::runtime_error(fmt::format("{}: no header line", file.string()));
+  if (found < rows)
+    throw std::runtime_error(
+        fmt::format("{}: {} rows, fewer than the {} of the checkpoint the run resumes from", file.string(), found, rows));
+  in.close();
+  // Rewrite the kept part through a temporary file, so that a failure here loses nothing.
+  std::filesystem::path temporary = file;
+  temporary += ".tmp";
+  {
+    std::ofstream out(temporary, std::ios::trunc);
+    out << kept;
+    if (!out.flush()) throw std::runtime_error(fmt::format("cannot write {}", temporary.string()));
+  }
+  std::filesystem::rename(temporary, file);
+  return CsvWriter(file, header.size(), std::ios::out | std::ios::app);
 }
 
 void CsvWriter::row(std::initializer_list<double> values) { row(std::vector<double>(values)); }

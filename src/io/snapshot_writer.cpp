@@ -233,6 +233,9 @@ double parse_double(const std::string& text, const path& file) {
   return value;
 }
 
+// The name of snapshot k, without its extension.
+std::string snapshot_name(const std::string& basename, std::size_t k) { return fmt::format("{}_{:06d}", basename, k); }
+
 path find_xdmf(const path& xdmf_or_dir) {
   if (!std::filesystem::is_directory(xdmf_or_dir)) return xdmf_or_dir;
   std::vector<path> found;
@@ -256,12 +259,35 @@ SnapshotWriter::SnapshotWriter(path dir, std::string case_text, std::string base
 
 path SnapshotWriter::write(const Snapshot& s) {
   const std::size_t n = validated_size(s);
-  const std::string name = fmt::format("{}_{:06d}", basename_, grids_.size());
+  const std::string name = snapshot_name(basename_, grids_.size());
   const path file = dir_ / (name + ".h5");
   write_h5(file, s, n, case_text_, kind_legend_);
   grids_.push_back(render_grid(name, s, n));
   write_xdmf();
   return file;
+}
+
+void SnapshotWriter::resume(std::size_t count) {
+  grids_.clear();
+  if (count > 0) {
+    const std::string text = read_text(xdmf_path());
+    // Each snapshot's <Grid> is one block of write_xdmf()'s, indented six spaces.
+    static constexpr std::string_view open = "      <Grid Name=\"", close = "      </Grid>\n";
+    for (std::size_t at = text.find(open); at != std::string::npos && grids_.size() < count; at = text.find(open, at)) {
+      const std::size_t end = text.find(close, at);
+      if (end == std::string::npos) break;
+      grids_.push_back(text.substr(at, end + close.size() - at));
+      at = end;
+    }
+    if (grids_.size() < count)
+      throw std::runtime_error(fmt::format("{}: lists {} snapshots, fewer than the {} of the checkpoint",
+                                           xdmf_path().string(), grids_.size(), count));
+  }
+  for (std::size_t k = count;; ++k) {
+    const path file = dir_ / (snapshot_name(basename_, k) + ".h5");
+    if (!std::filesystem::remove(file)) break;
+  }
+  write_xdmf();
 }
 
 void SnapshotWriter::set_kind_legend(std::string legend) { kind_legend_ = std::move(legend); }

@@ -55,6 +55,11 @@ class SnapshotWriter {
   // std::runtime_error naming the path when a file operation fails.
   std::filesystem::path write(const Snapshot& s);
 
+  // Continues the series that an interrupted run wrote to dir: keeps the first `count` snapshots of
+  // its XDMF index, deletes the files of any later ones (written after the checkpoint the run resumes
+  // from) and numbers the next snapshot `count`. Throws std::runtime_error if the index lists fewer.
+  void resume(std::size_t count);
+
   // Root attribute of all later snapshots, e.g. "0=fluid 1=wall 2=inflow 3=outflow".
   void set_kind_legend(std::string legend);
 

@@ -14,6 +14,11 @@ namespace {
 // and wall density changes only through fluid.
 bool interacts(Kind a, Kind b) { return a == Kind::Fluid || b == Kind::Fluid; }
 constexpr int max_blocks = 16;
+// Copies a position array, growing by a small margin as the list's own arrays do.
+void keep_copy(const std::vector<double>& from, std::vector<double>& to) {
+  if (from.size() > to.capacity()) to.reserve(from.size() + from.size() / 16);
+  to.assign(from.begin(), from.end());
+}
 }  // namespace
 
 NeighbourList::NeighbourList(double support, double skin) : support_(support), radius_(support * (1.0 + skin)) {
@@ -92,9 +97,62 @@ void NeighbourList::build(ParticleSet& ps, const Domain& domain) {
   }
   build_pairs(ps, domain);
   build_blocks();
+  keep_copy(ps.x, x_built_);
+  keep_copy(ps.z, z_built_);
   moved_ = 0.0;
   built_ = true;
   ++builds_;
+}
+
+void NeighbourList::save(io::CheckpointWriter& w) const {
+  w.count("built", built_ ? 1 : 0);
+  w.count("builds", builds_);
+  w.real("moved", moved_);
+  w.real("last_step", last_step_);
+  // The cells as laid out over the particles before the build dropped the removed ones.
+  w.reals("cells", std::vector<double>{x0_, z0_, cell_x_, cell_z_, static_cast<double>(ncol_),
+                                       static_cast<double>(nrow_)});
+  w.reals("x", x_built_);
+  w.reals("z", z_built_);
+  w.reals("scale", scale_);
+}
+
+void NeighbourList::load(const io::CheckpointReader& r, ParticleSet& ps, const Domain& domain) {
+  built_ = r.count("built") != 0;
+  builds_ = r.count("builds");
+  moved_ = r.real("moved");
+  last_step_ = r.real("last_step");
+  if (!built_) return;
+  const std::vector<double> cells = r.reals("cells");
+  x_built_ = r.reals("x");
+  z_built_ = r.reals("z");
+  scale_ = r.reals("scale");
+  const std::size_t n = ps.size();
+  if (cells.size() != 6 || x_built_.size() != n || z_built_.size() != n || scale_.size() != (scaled_ ? n : 0))
+    throw std::runtime_error(
+        fmt::format("{}: the checkpoint's neighbour list is not of its {} particles", r.path().string(), n));
+  periodic_ = domain.periodic_x;
+  periodic_z_ = domain.periodic_z;
+  x0_ = cells[0];
+  z0_ = cells[1];
+  cell_x_ = cells[2];
+  cell_z_ = cells[3];
+  ncol_ = static_cast<int>(cells[4]);
+  nrow_ = static_cast<int>(cells[5]);
+  // Sorting the particles at the positions of the last build leaves them where they are (the sort is
+  // stable), so that the pairs come out as that build found them.
+  std::swap(ps.x, x_built_);
+  std::swap(ps.z, z_built_);
+  sort_by_cell(ps, domain);
+  bool in_order = order_.size() == n;
+  for (std::size_t i = 0; in_order && i < n; ++i) in_order = order_[i] == i;
+  if (in_order) build_pairs(ps, domain);
+  std::swap(ps.x, x_built_);
+  std::swap(ps.z, z_built_);
+  if (!in_order)
+    throw std::runtime_error(fmt::format("{}: the particles are not in the order of the checkpoint's neighbour list",
+                                         r.path().string()));
+  build_blocks();
 }
 
 void NeighbourList::sort_by_cell(ParticleSet& ps, const Domain& domain) {
@@ -203,7 +261,7 @@ void NeighbourList::build_pairs(const ParticleSet& ps, const Domain& domain) {
 std::size_t NeighbourList::bytes() const {
   return sizeof(std::uint32_t) * (cell_start_.capacity() + cell_of_.capacity() + offsets_.capacity() +
                                   partners_.capacity() + block_begin_.capacity() + order_.capacity()) +
-         sizeof(double) * (scratch_.capacity() + scale_.capacity());
+         sizeof(double) * (scratch_.capacity() + scale_.capacity() + x_built_.capacity() + z_built_.capacity());
 }
 
 }  // namespace gs

@@ -7,6 +7,10 @@
 // (same cell with b > a, the cell above, and the three cells of the next column).
 // The list stays valid while no particle has moved more than half the skin.
 //
+// A checkpoint holds the cells, positions and smoothing scales of the last build: since the particles
+// are still in the order that build sorted them into, building again from those sorts nothing and
+// finds the same pairs in the same order, so that a resumed run sums exactly as the uninterrupted one.
+//
 // Pairs are grouped in blocks of whole cell columns. A pair stored in block k touches only
 // blocks k and k+1 (cyclically when periodic), so even blocks and then odd blocks can be
 // processed in parallel without races: each pair is evaluated once, and the order of the sums
@@ -15,6 +19,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "io/checkpoint.hpp"
 #include "neighbours/domain.hpp"
 #include "particles/particle_set.hpp"
 
@@ -56,6 +61,11 @@ class NeighbourList {
   [[nodiscard]] std::size_t pair_count() const { return partners_.size(); }
   [[nodiscard]] std::size_t bytes() const;
 
+  void save(io::CheckpointWriter& w) const;
+  // Rebuilds the list that save() saw, for particles in the order they then had (their count and
+  // kinds unchanged since). Throws std::runtime_error if the checkpoint does not fit them.
+  void load(const io::CheckpointReader& r, ParticleSet& ps, const Domain& domain);
+
   // Calls f(b) for every particle b whose cell lies within one cell of the point (x, z); the caller
   // checks the distance (use Domain::wrap_dx and wrap_dz). Valid for distances up to support() times the largest
   // smoothing scale.
@@ -86,6 +96,7 @@ class NeighbourList {
   std::vector<std::uint32_t> order_;
   std::vector<double> scratch_;
   std::vector<double> scale_;  // h_a / h per particle when scaled_
+  std::vector<double> x_built_, z_built_;  // the positions of the last build, for checkpoints
 };
 
 template <class Fn>

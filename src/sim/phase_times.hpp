@@ -27,6 +27,8 @@ class PhaseTimes {
     last_ = now;
   }
   [[nodiscard]] double seconds(Phase p) const { return seconds_[static_cast<std::size_t>(p)]; }
+  // Charges seconds spent elsewhere (an earlier part of a resumed run) to phase p.
+  void add(Phase p, double seconds) { seconds_[static_cast<std::size_t>(p)] += seconds; }
   void reset() { seconds_.fill(0.0); }
 
  private:

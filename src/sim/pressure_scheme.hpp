@@ -7,6 +7,7 @@
 #include <string_view>
 #include <vector>
 
+#include "io/checkpoint.hpp"
 #include "io/snapshot_writer.hpp"
 #include "sim/phase_times.hpp"
 #include "sim/state.hpp"
@@ -39,6 +40,11 @@ class PressureScheme {
     (void)state;
     (void)fields;
   }
+  // What a checkpoint needs of the scheme beyond the state for the run to continue bit-for-bit: the
+  // working arrays that carry over from one step to the next. load() follows initialise() on a state
+  // that set-up built afresh.
+  virtual void save(io::CheckpointWriter& w) const { (void)w; }
+  virtual void load(const io::CheckpointReader& r) { (void)r; }
   // Where the wall time of advance() went, summed over all steps so far.
   [[nodiscard]] const PhaseTimes& times() const { return times_; }
   PhaseTimes& times() { return times_; }

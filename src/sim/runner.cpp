@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <array>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -9,11 +10,12 @@
 #include <limits>
 #include <optional>
 #include <stdexcept>
+#include <utility>
 
-#include "analysis/diagnostics.hpp"
-#include "io/csv_writer.hpp"
+#include "io/checkpoint.hpp"
 #include "io/progress.hpp"
-#include "io/snapshot_writer.hpp"
+#include "sim/run_outputs.hpp"
+#include "sim/state_checkpoint.hpp"
 
 namespace gs {
 
@@ -31,157 +33,187 @@ void install_stop_handler() {
   std::signal(SIGTERM, on_stop_signal);
 }
 
-// The files of one run; none when the plan has no folder.
-struct Runner::Outputs {
-  std::optional<io::SnapshotWriter> snapshots;
-  std::optional<io::CsvWriter> diagnostics, probes;
-  std::vector<io::CsvWriter> observed;
-  std::vector<std::int32_t> kind;  // reused buffer for the kind field
-};
-
 Runner::Runner(SimState& state, PressureScheme& scheme, OutputPlan plan, io::Log& log)
     : state_(state), scheme_(scheme), plan_(std::move(plan)), log_(log) {}
 
 namespace {
 
-void write_snapshot(io::SnapshotWriter& w, const SimState& s, PressureScheme& scheme, std::vector<std::int32_t>& kind) {
-  const auto& ps = s.particles;
-  kind.assign(ps.kind.size(), 0);
-  for (std::size_t i = 0; i < ps.size(); ++i) kind[i] = static_cast<std::int32_t>(ps.kind[i]);
-  io::Snapshot snap;
-  snap.time = s.time;
-  snap.step = s.step;
-  snap.x = ps.x;
-  snap.z = ps.z;
-  snap.scalars = {
-      {"density", "kg/m^3", ps.rho}, {"pressure", "Pa", ps.p}, {"mass", "kg/m", ps.m}, {"porosity", "-", ps.phi}};
-  scheme.snapshot_fields(s, snap.scalars);
-  snap.vectors = {{"velocity", "m/s", ps.u, ps.w}};
-  snap.ints = {{"kind", kind}};
-  w.write(snap);
-}
+using wall_clock = std::chrono::steady_clock;
+
+// What the loop carries from step to step besides the state and the scheme, saved in checkpoints so
+// that a resumed run records, writes and sums up as the uninterrupted run would have.
+struct LoopState {
+  double last_dt = 0.0, recorded_at = -1.0;
+  double next_record = 0.0, next_snapshot = 0.0;
+  bool snapshot_is_current = false;
+  double first_dt = 0.0;
+  double min_dt = std::numeric_limits<double>::max(), max_dt = 0.0, max_density_variation = 0.0;
+  double particle_steps = 0.0, wall_seconds = 0.0;  // of the whole run, up to the last checkpoint
+  OutputCounts outputs;
+
+  // The real-valued fields by name.
+  template <class Self>
+  static auto reals(Self& s) {
+    return std::array{std::pair{"last_dt", &s.last_dt},
+                      std::pair{"recorded_at", &s.recorded_at},
+                      std::pair{"next_record", &s.next_record},
+                      std::pair{"next_snapshot", &s.next_snapshot},
+                      std::pair{"first_dt", &s.first_dt},
+                      std::pair{"min_dt", &s.min_dt},
+                      std::pair{"max_dt", &s.max_dt},
+                      std::pair{"max_density_variation", &s.max_density_variation},
+                      std::pair{"particle_steps", &s.particle_steps},
+                      std::pair{"wall_seconds", &s.wall_seconds}};
+  }
+
+  void save(io::CheckpointWriter& w, const PhaseTimes& times) const {
+    for (const auto& [name, value] : reals(*this)) w.real(name, *value);
+    w.count("snapshot_is_current", snapshot_is_current ? 1 : 0);
+    w.count("rows", outputs.rows);
+    w.count("snapshots", outputs.snapshots);
+    std::vector<double> phases(phase_names.size());
+    for (std::size_t p = 0; p < phases.size(); ++p) phases[p] = times.seconds(static_cast<Phase>(p));
+    w.reals("phase_seconds", phases);
+  }
+
+  void load(const io::CheckpointReader& r, PhaseTimes& times) {
+    for (const auto& [name, value] : reals(*this)) *value = r.real(name);
+    snapshot_is_current = r.count("snapshot_is_current") != 0;
+    outputs = {r.count("rows"), r.count("snapshots")};
+    const std::vector<double> phases = r.reals("phase_seconds");
+    if (phases.size() != phase_names.size())
+      throw std::runtime_error(r.path().string() + ": the checkpoint's phase times are not this program's");
+    times.reset();
+    for (std::size_t p = 0; p < phases.size(); ++p) times.add(static_cast<Phase>(p), phases[p]);
+  }
+};
 
 }  // namespace
 
 RunSummary Runner::run(double end_time, bool progress_on_terminal) {
-  Outputs out;
-  if (!plan_.dir.empty()) {
-    out.snapshots.emplace(plan_.dir, plan_.case_text);
-    out.snapshots->set_kind_legend(kind_legend);
-    out.diagnostics.emplace(plan_.dir / "diagnostics.csv",
-                            std::vector<std::string>{"time [s]", "dt [s]", "step", "kinetic_energy [J/m]",
-                                                     "potential_energy [J/m]", "fluid_mass [kg/m]", "fluid_particles",
-                                                     "max_density_variation [-]", "mean_neighbours"});
-    if (!plan_.probes.empty()) {
-      std::vector<std::string> cols{"time [s]"};
-      for (const auto& p : plan_.probes) cols.push_back(fmt::format("p(x={:g} z={:g}) [Pa]", p[0], p[1]));
-      out.probes.emplace(plan_.dir / "probes.csv", cols,
-                         "pressure at the probe points, kernel average of fluid particles");
-    }
-    for (const auto& o : observers_) {
-      std::vector<std::string> cols{"time [s]"};
-      cols.insert(cols.end(), o.columns.begin(), o.columns.end());
-      out.observed.emplace_back(plan_.dir / o.file, cols);
-    }
-  }
-
-  RunSummary sum;
-  double last_dt = 0.0, recorded_at = -1.0;
-  auto record = [&] {
-    recorded_at = state_.time;
-    if (!state_.neighbours.built()) state_.neighbours.build(state_.particles, state_.domain);
-    const Diagnostics d = measure(state_);
-    if (out.diagnostics)
-      out.diagnostics->row({state_.time, last_dt, static_cast<double>(state_.step), d.kinetic, d.potential,
-                            d.fluid_mass, static_cast<double>(d.fluid_count), d.max_density_variation,
-                            d.mean_neighbours});
-    if (out.probes) {
-      std::vector<double> row{state_.time};
-      for (const auto& p : plan_.probes) row.push_back(probe_pressure(state_, p[0], p[1]));
-      out.probes->row(row);
-    }
-    for (std::size_t k = 0; k < observers_.size(); ++k) {
-      std::vector<double> row{state_.time};
-      const auto v = observers_[k].measure(state_);
-      row.insert(row.end(), v.begin(), v.end());
-      if (k < out.observed.size()) out.observed[k].row(row);
-    }
-  };
-  auto snapshot = [&] {
-    if (out.snapshots) write_snapshot(*out.snapshots, state_, scheme_, out.kind);
-  };
-
   state_.fixes.setup(state_);
   scheme_.initialise(state_);
   log_.line(scheme_.summary());
-  record();
-  snapshot();
-  double next_record = state_.time + plan_.diagnostics_interval;
-  double next_snapshot = state_.time + plan_.snapshot_interval;
-  bool snapshot_is_current = true;
+  // The domain that fluid must stay in is the set-up's, also when a checkpoint then replaces the state.
+  const StabilityGuard guard(state_, limits_);
+  LoopState loop;
+  if (!resume_from_.empty()) {
+    const io::CheckpointReader r(resume_from_);
+    load_state(r.section("state"), state_);
+    scheme_.load(r.section("scheme"));
+    loop.load(r.section("runner"), scheme_.times());
+    log_.line(fmt::format("resumed from t = {:.9g} s (step {})", state_.time, state_.step));
+  }
+  RunOutputs out(plan_, observers_,
+                 resume_from_.empty() ? std::nullopt : std::optional<OutputCounts>(loop.outputs));
+  auto record = [&] {
+    loop.recorded_at = state_.time;
+    out.record(state_, loop.last_dt);
+  };
+  auto snapshot = [&] { out.snapshot(state_, scheme_); };
+  if (resume_from_.empty()) {
+    record();
+    snapshot();
+    loop.next_record = state_.time + plan_.diagnostics_interval;
+    loop.next_snapshot = state_.time + plan_.snapshot_interval;
+    loop.snapshot_is_current = true;
+  }
 
   io::Progress progress(end_time, progress_on_terminal);
-  const auto t0 = std::chrono::steady_clock::now();
-  double particle_steps = 0.0;
-  sum.min_dt = std::numeric_limits<double>::max();
+  const auto t0 = wall_clock::now();
+  const double particle_steps_before = loop.particle_steps;
+  const bool checkpoints = !plan_.dir.empty() && plan_.checkpoint_interval > 0.0;
+  const auto checkpoint_every = std::chrono::duration_cast<wall_clock::duration>(
+      std::chrono::duration<double>(checkpoints ? plan_.checkpoint_interval : 0.0));
+  auto next_checkpoint = t0 + checkpoint_every;
+  const double wall_before = loop.wall_seconds;
+  std::optional<double> checkpoint_time;  // of the last checkpoint written
+  auto checkpoint = [&] {
+    if (!checkpoints) return;
+    loop.outputs = out.counts();
+    loop.wall_seconds = wall_before + std::chrono::duration<double>(wall_clock::now() - t0).count();
+    io::write_checkpoint(plan_.dir / "checkpoint.h5", [&](io::CheckpointWriter& w) {
+      io::CheckpointWriter state = w.section("state"), scheme = w.section("scheme"), runner = w.section("runner");
+      save_state(state, state_);
+      scheme_.save(scheme);
+      loop.save(runner, scheme_.times());
+    });
+    checkpoint_time = state_.time;
+  };
+  // Stops the run as diverged. The bad state goes to the last snapshot but not to a checkpoint, which
+  // keeps the last good state.
+  auto diverged = [&](const std::string& why) {
+    snapshot();
+    progress.finish();
+    std::string kept;
+    if (checkpoint_time)
+      kept = fmt::format("; checkpoint.h5 keeps the last good state, t = {:.6g} s", *checkpoint_time);
+    return std::runtime_error(fmt::format(
+        "the solution diverged at step {}, t = {:.6g} s: {}; the state was written as the last snapshot{}",
+        state_.step, state_.time, why, kept));
+  };
   // A time step this far below the first one means particles collapsed onto each other: the run can
   // only crawl on, so it stops as if it had diverged.
   constexpr double collapse_fraction = 1e-3;
-  double first_dt = 0.0;
+  bool interrupted = false;
   const double eps = 1e-12 * std::max(1.0, end_time);
   while (state_.time < end_time - eps) {
     if (stop_requested) {
-      sum.interrupted = true;
+      interrupted = true;
       break;
     }
     const StepInfo info = scheme_.advance(state_);
     state_.fixes.end_of_step(state_);
-    last_dt = info.dt;
-    sum.min_dt = std::min(sum.min_dt, info.dt);
-    sum.max_dt = std::max(sum.max_dt, info.dt);
-    sum.max_density_variation = std::max(sum.max_density_variation, info.max_density_variation);
-    particle_steps += static_cast<double>(state_.particles.size());
-    snapshot_is_current = false;
-    if (!info.finite) {
-      snapshot();
-      progress.finish();
-      throw std::runtime_error(fmt::format(
-          "the solution diverged at t = {:.6g} s (step {}): a particle's state is not finite; the state was written "
-          "as the last snapshot",
-          state_.time, state_.step));
-    }
-    if (first_dt == 0.0) first_dt = info.dt;
-    if (info.dt < collapse_fraction * first_dt) {
-      snapshot();
-      progress.finish();
-      throw std::runtime_error(fmt::format(
-          "the solution diverged at t = {:.6g} s (step {}): the time step fell to {:.3g} s, below {:g} of the first "
-          "step's {:.3g} s (largest density variation {:.3g} %); the state was written as the last snapshot",
-          state_.time, state_.step, info.dt, collapse_fraction, first_dt, 100.0 * info.max_density_variation));
-    }
-    if (state_.time >= next_record - eps) {
+    loop.last_dt = info.dt;
+    loop.min_dt = std::min(loop.min_dt, info.dt);
+    loop.max_dt = std::max(loop.max_dt, info.dt);
+    loop.max_density_variation = std::max(loop.max_density_variation, info.max_density_variation);
+    loop.particle_steps += static_cast<double>(state_.particles.size());
+    loop.snapshot_is_current = false;
+    if (const auto problem = guard.check(state_, info)) throw diverged(*problem);
+    if (!info.finite) throw diverged("a particle's state is not finite");
+    if (loop.first_dt == 0.0) loop.first_dt = info.dt;
+    if (info.dt < collapse_fraction * loop.first_dt)
+      throw diverged(fmt::format(
+          "the time step fell to {:.3g} s, below {:g} of the first step's {:.3g} s (largest density variation "
+          "{:.3g} %)",
+          info.dt, collapse_fraction, loop.first_dt, 100.0 * info.max_density_variation));
+    if (state_.time >= loop.next_record - eps) {
       record();
-      next_record += plan_.diagnostics_interval;
-      if (plan_.diagnostics_interval > 0.0 && next_record <= state_.time)
-        next_record = state_.time + plan_.diagnostics_interval;
+      loop.next_record += plan_.diagnostics_interval;
+      if (plan_.diagnostics_interval > 0.0 && loop.next_record <= state_.time)
+        loop.next_record = state_.time + plan_.diagnostics_interval;
     }
-    if (plan_.snapshot_interval > 0.0 && state_.time >= next_snapshot - eps) {
+    if (plan_.snapshot_interval > 0.0 && state_.time >= loop.next_snapshot - eps) {
       snapshot();
-      snapshot_is_current = true;
-      next_snapshot += plan_.snapshot_interval;
+      loop.snapshot_is_current = true;
+      loop.next_snapshot += plan_.snapshot_interval;
     }
-    progress.update(state_.time, state_.step, particle_steps);
+    progress.update(state_.time, state_.step, loop.particle_steps - particle_steps_before);
+    if (checkpoints && wall_clock::now() >= next_checkpoint) {
+      checkpoint();
+      next_checkpoint = wall_clock::now() + checkpoint_every;
+    }
   }
   progress.finish();
-  if (recorded_at != state_.time) record();
-  if (!snapshot_is_current) snapshot();
-  sum.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (loop.recorded_at != state_.time) record();
+  if (!loop.snapshot_is_current) {
+    snapshot();
+    loop.snapshot_is_current = true;
+  }
+  checkpoint();
+
+  RunSummary sum;
+  sum.interrupted = interrupted;
+  sum.wall_seconds = wall_before + std::chrono::duration<double>(wall_clock::now() - t0).count();
   sum.steps = state_.step;
   sum.end_time = state_.time;
   sum.particles = state_.particles.size();
-  sum.particle_steps_per_second = sum.wall_seconds > 0 ? particle_steps / sum.wall_seconds : 0.0;
+  sum.particle_steps_per_second = sum.wall_seconds > 0 ? loop.particle_steps / sum.wall_seconds : 0.0;
   sum.neighbour_builds = state_.neighbours.builds();
-  if (sum.min_dt > sum.max_dt) sum.min_dt = 0.0;
+  sum.min_dt = loop.min_dt > loop.max_dt ? 0.0 : loop.min_dt;
+  sum.max_dt = loop.max_dt;
+  sum.max_density_variation = loop.max_density_variation;
   const std::size_t particle_bytes = state_.particles.size() * (8 * sizeof(double) + sizeof(Kind));
   sum.bytes_per_particle =
       sum.particles ? (particle_bytes + state_.neighbours.bytes() + scheme_.bytes()) / sum.particles : 0;

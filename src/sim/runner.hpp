@@ -1,7 +1,8 @@
 #pragma once
 // The time loop: advances a state with a pressure scheme to the end time and writes what a run
 // produces (snapshots, diagnostics, probes, observers' series), flushing as it goes so that a
-// crash or an interrupt loses nothing but the last interval.
+// crash or an interrupt loses nothing but the last interval. It writes checkpoints as it goes, from
+// which a killed run continues bit-for-bit, and stops a run that becomes unstable.
 #include <array>
 #include <filesystem>
 #include <functional>
@@ -11,6 +12,7 @@
 
 #include "io/log.hpp"
 #include "sim/pressure_scheme.hpp"
+#include "sim/stability.hpp"
 
 namespace gs {
 
@@ -18,6 +20,9 @@ struct OutputPlan {
   std::filesystem::path dir;          // empty: write nothing (tests)
   double snapshot_interval = 0.0;     // s; 0: no snapshots
   double diagnostics_interval = 0.0;  // s; 0: every step
+  // Wall-clock seconds between checkpoints (dir/checkpoint.h5), which are also written at the end and
+  // on an interrupt; 0: none.
+  double checkpoint_interval = 0.0;
   std::vector<std::array<double, 2>> probes;
   std::string case_text;
 };
@@ -43,18 +48,24 @@ class Runner {
  public:
   Runner(SimState& state, PressureScheme& scheme, OutputPlan plan, io::Log& log);
   void add_observer(Observer o) { observers_.push_back(std::move(o)); }
+  void set_stability_limits(StabilityLimits limits) { limits_ = limits; }
+  // Continue from a checkpoint instead of the set-up's state: the state, scheme and observers are
+  // those set-up built for the same case, which the checkpoint then overwrites, and the run folder's
+  // files are continued. The summary counts the whole run, steps and wall time before it included.
+  void resume_from(std::filesystem::path checkpoint) { resume_from_ = std::move(checkpoint); }
   RunSummary run(double end_time, bool progress_on_terminal);
 
  private:
-  struct Outputs;
   SimState& state_;
   PressureScheme& scheme_;
   OutputPlan plan_;
   io::Log& log_;
   std::vector<Observer> observers_;
+  StabilityLimits limits_;
+  std::filesystem::path resume_from_;
 };
 
-// Set by SIGINT/SIGTERM: the runner finishes the step, writes a snapshot and stops.
+// Set by SIGINT/SIGTERM: the runner finishes the step, writes a snapshot and a checkpoint and stops.
 void install_stop_handler();
 
 }  // namespace gs

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace gs {
 
@@ -35,6 +36,21 @@ void TurbulentStressField::add_snapshot_field(std::size_t n, std::vector<io::Sca
 std::size_t TurbulentStressField::bytes() const {
   return (tau_.capacity() + scratch_.capacity()) * sizeof(Stress) + grad_.capacity() * sizeof(VelocityGradient) +
          shear_out_.capacity() * sizeof(double);
+}
+
+void TurbulentStressField::save(io::CheckpointWriter& w) const {
+  std::vector<double> flat;
+  flat.reserve(3 * tau_.size());
+  for (const Stress& t : tau_) flat.insert(flat.end(), {t.xx, t.xz, t.zz});
+  w.reals("tau", flat);
+}
+
+void TurbulentStressField::load(const io::CheckpointReader& r) {
+  const std::vector<double> flat = r.reals("tau");
+  if (flat.size() % 3 != 0)
+    throw std::runtime_error(r.path().string() + ": the turbulent stress is not three components per particle");
+  tau_.resize(flat.size() / 3);
+  for (std::size_t i = 0; i < tau_.size(); ++i) tau_[i] = {flat[3 * i], flat[3 * i + 1], flat[3 * i + 2]};
 }
 
 void update_porosity_and_drag(SimState& state, std::vector<double>& drag) {

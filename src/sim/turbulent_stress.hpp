@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "io/checkpoint.hpp"
 #include "io/snapshot_writer.hpp"
 #include "sim/state.hpp"
 
@@ -26,6 +27,9 @@ class TurbulentStressField {
     group.grad = grad_.data();
   }
   [[nodiscard]] std::size_t bytes() const;
+  // The stress of the last sweep, which the next one reads (the gradient is summed afresh each sweep).
+  void save(io::CheckpointWriter& w) const;
+  void load(const io::CheckpointReader& r);
 
  private:
   std::vector<Stress> tau_, scratch_;  // paper's sign (sph_terms.hpp)

@@ -1,0 +1,35 @@
+// `gravelsph analyse RUN` and `gravelsph report RUN`.
+#include <fmt/format.h>
+
+#include <cstdlib>
+#include <iostream>
+
+#include "analysis/open_channel_analysis.hpp"
+#include "cli/commands.hpp"
+
+namespace gs::cli {
+
+namespace fs = std::filesystem;
+
+int analyse(const AnalyseOptions& o) {
+  const OpenChannelAnalysis a = analyse_open_channel(o.run, {o.window_start, o.window_end, o.reference});
+  write_open_channel_analysis(o.run, a);
+  fmt::print(stderr, "{}\n", describe(a));
+  std::cout << (fs::path(o.run) / "analysis").string() << std::endl;
+  return 0;
+}
+
+// The report's figures and Markdown come from scripts/report.py (matplotlib).
+int report(const AnalyseOptions& o) {
+  const OpenChannelAnalysis a = analyse_open_channel(o.run, {o.window_start, o.window_end, o.reference});
+  write_open_channel_analysis(o.run, a);
+  fmt::print(stderr, "{}\n", describe(a));
+  const fs::path script = fs::path(GRAVELSPH_SOURCE_DIR) / "scripts" / "report.py";
+  const std::string command = fmt::format("/usr/bin/python3 '{}' '{}'", script.string(), o.run);
+  if (std::system(command.c_str()) != 0)
+    throw std::runtime_error(fmt::format("the report script failed: {}", command));
+  std::cout << (fs::path(o.run) / "report" / "report.md").string() << std::endl;
+  return 0;
+}
+
+}  // namespace gs::cli

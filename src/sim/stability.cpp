@@ -1,0 +1,97 @@
+#include "sim/stability.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace gs {
+
+namespace {
+
+const char* kind_name(Kind k) {
+  switch (k) {
+    case Kind::Fluid:
+      return "fluid";
+    case Kind::Wall:
+      return "wall";
+    case Kind::Inflow:
+      return "inflow";
+    case Kind::Removed:
+      break;
+  }
+  return "removed";
+}
+
+std::string particle(const ParticleSet& ps, std::size_t i) {
+  return fmt::format("{} particle {} at (x, z) = ({:.6g}, {:.6g}) m", kind_name(ps.kind[i]), i, ps.x[i], ps.z[i]);
+}
+
+bool finite(const ParticleSet& ps, std::size_t i) {
+  return std::isfinite(ps.x[i]) && std::isfinite(ps.z[i]) && std::isfinite(ps.u[i]) && std::isfinite(ps.w[i]) &&
+         std::isfinite(ps.rho[i]) && std::isfinite(ps.p[i]);
+}
+
+std::string non_finite(const ParticleSet& ps, std::size_t i) {
+  std::string quantity;
+  if (!std::isfinite(ps.x[i]) || !std::isfinite(ps.z[i]))
+    quantity = "position";
+  else if (!std::isfinite(ps.u[i]) || !std::isfinite(ps.w[i]))
+    quantity = fmt::format("velocity (u, w) = ({}, {}) m/s", ps.u[i], ps.w[i]);
+  else if (!std::isfinite(ps.rho[i]))
+    quantity = fmt::format("density rho = {} kg/m^3", ps.rho[i]);
+  else
+    quantity = fmt::format("pressure p = {} Pa", ps.p[i]);
+  return fmt::format("{} has a non-finite {}", particle(ps, i), quantity);
+}
+
+}  // namespace
+
+StabilityGuard::StabilityGuard(const SimState& set_up, StabilityLimits limits)
+    : limits_(limits), bound_x_(!set_up.domain.periodic_x), bound_z_(!set_up.domain.periodic_z) {
+  const auto& ps = set_up.particles;
+  if (ps.size() == 0) return;
+  const auto [x_min, x_max] = std::minmax_element(ps.x.begin(), ps.x.end());
+  const auto [z_min, z_max] = std::minmax_element(ps.z.begin(), ps.z.end());
+  const double h = set_up.discretisation.h;
+  const double mx = 0.1 * (*x_max - *x_min) + 10.0 * h, mz = 0.1 * (*z_max - *z_min) + 10.0 * h;
+  x_lo_ = *x_min - mx;
+  x_hi_ = *x_max + mx;
+  z_lo_ = *z_min - mz;
+  z_hi_ = *z_max + mz;
+}
+
+std::optional<std::string> StabilityGuard::check(const SimState& state, const StepInfo& info) const {
+  if (!std::isfinite(info.dt)) return fmt::format("the time step is not finite (dt = {})", info.dt);
+  const auto& ps = state.particles;
+  const std::size_t n = ps.size();
+  const double rho0 = state.fluid.rho0, limit = limits_.max_density_variation;
+  // The scheme's maximum tells whether any particle is beyond the limit (the negation catches NaN).
+  const bool density = limit > 0.0 && !(info.max_density_variation <= limit);
+  std::size_t first_non_finite = n, first_outside = n, first_dense = n;
+#pragma omp parallel for schedule(static) reduction(min : first_non_finite, first_outside, first_dense)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!finite(ps, i)) {
+      first_non_finite = std::min(first_non_finite, i);
+      continue;
+    }
+    if (ps.kind[i] != Kind::Fluid) continue;
+    if ((bound_x_ && (ps.x[i] < x_lo_ || ps.x[i] > x_hi_)) || (bound_z_ && (ps.z[i] < z_lo_ || ps.z[i] > z_hi_)))
+      first_outside = std::min(first_outside, i);
+    if (density && std::abs(ps.rho[i] / rho0 - 1.0) > limit) first_dense = std::min(first_dense, i);
+  }
+  if (first_non_finite < n) return non_finite(ps, first_non_finite);
+  if (first_outside < n) {
+    std::string box;
+    if (bound_x_) box = fmt::format("x in [{:.6g}, {:.6g}] m", x_lo_, x_hi_);
+    if (bound_z_) box += fmt::format("{}z in [{:.6g}, {:.6g}] m", box.empty() ? "" : ", ", z_lo_, z_hi_);
+    return fmt::format("{} has left the domain ({}: the set-up's particles enlarged by 10 % and 10 h)",
+                       particle(ps, first_outside), box);
+  }
+  if (first_dense < n)
+    return fmt::format("{} has a density variation |rho/rho0 - 1| = {:.3g}, above numerics.max_density_variation = {:g}",
+                       particle(ps, first_dense), std::abs(ps.rho[first_dense] / rho0 - 1.0), limit);
+  return std::nullopt;
+}
+
+}  // namespace gs
