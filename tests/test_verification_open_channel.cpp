@@ -1,0 +1,97 @@
+// The open channel of case B1-Q90 (cases/b1_q90.toml at l0 = 20 mm, 15 s) with the porous inflow and
+// the imaginary-wall outflow: it reaches a steady state, the discharge through the measuring section
+// X_m is the inflow's q = Q / B_w within 5 %, and the fluid mass held equals the mass at the start plus
+// what came in less what went out, to round-off, at every diagnostics time (issue 4's CI run).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "analysis/open_channel_analysis.hpp"
+#include "case_runner.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct OpenChannelRun {
+  fs::path dir;
+  gs::OpenChannelAnalysis analysis;
+  double worst_balance = 0.0;  // largest |mass balance| over the fluid mass
+  double last_in = 0.0, last_out = 0.0, last_back = 0.0;
+};
+
+const OpenChannelRun& channel() {
+  static const OpenChannelRun r = [] {
+    OpenChannelRun out;
+    out.dir = fs::temp_directory_path() / "gravelsph_verification_open_channel";  // replaced by the next run
+    fs::remove_all(out.dir);
+    fs::create_directories(out.dir);
+    const std::vector<std::string> overrides{"numerics.particle_spacing=0.02", "numerics.end_time=15",
+                                             "analysis.window_start=10", "analysis.window_end=15",
+                                             "output.diagnostics_interval=0.1"};
+    const auto c = gs::config::CaseFile::load(gs::testing::case_path("b1_q90.toml"), gs::case_schema(), overrides);
+    std::ofstream(out.dir / "resolved.toml") << c.resolved_toml();
+    auto s = gs::set_up(c);
+    gs::io::Log log;
+    log.silence();
+    gs::OutputPlan plan = s.output;
+    plan.dir = out.dir;
+    gs::Runner runner(*s.state, *s.scheme, plan, log);
+    for (auto& o : s.observers) runner.add_observer(std::move(o));
+    runner.run(s.end_time, false);
+    out.analysis = gs::analyse_open_channel(out.dir, {});
+    // The bookkeeping of every row of open_channel.csv.
+    std::ifstream csv(out.dir / "open_channel.csv");
+    std::string line;
+    std::getline(csv, line);
+    while (std::getline(csv, line)) {
+      std::vector<double> v;
+      std::stringstream ss(line);
+      for (std::string cell; std::getline(ss, cell, ',');) v.push_back(std::stod(cell));
+      out.worst_balance = std::max(out.worst_balance, std::abs(v[7]) / v[6]);
+      out.last_in = v[2];
+      out.last_out = v[4];
+      out.last_back = v[5];
+    }
+    return out;
+  }();
+  return r;
+}
+
+TEST(VerificationOpenChannel, ReachesASteadyState) {
+  const auto& a = channel().analysis;
+  std::printf("steady from t = %.3g s; last 5 s changes: depth %.3g %%, depth-averaged velocity %.3g %%\n",
+              a.steady_from, 100 * a.depth_change, 100 * a.velocity_change);
+  EXPECT_TRUE(a.steady);
+  EXPECT_LT(a.depth_change, 0.02);
+  EXPECT_LT(a.velocity_change, 0.02);
+}
+
+TEST(VerificationOpenChannel, DischargeThroughTheMeasuringSectionIsTheInflows) {
+  const auto& a = channel().analysis;
+  std::printf("q at X_m = %.5f m^2/s against q = %.5f m^2/s (%+.2f %%); depth %.4f m, H_ow %.4f m\n",
+              a.discharge_x_m, a.discharge_in, 100 * a.discharge_error, a.depth, a.wall_height);
+  EXPECT_LT(std::abs(a.discharge_error), 0.05);
+}
+
+TEST(VerificationOpenChannel, MassHeldIsMassInLessMassOutToRoundOff) {
+  const auto& r = channel();
+  std::printf("mass in %.4g, out %.4g, back through the inlet %.4g kg/m; largest |balance| / mass %.3g\n", r.last_in,
+              r.last_out, r.last_back, r.worst_balance);
+  EXPECT_GT(r.last_in, 100.0) << "the inflow fed the channel";
+  EXPECT_GT(r.last_out, 100.0) << "water left past the imaginary wall";
+  EXPECT_LT(r.worst_balance, 1e-12);
+}
+
+TEST(VerificationOpenChannel, AnalysisWritesItsFiles) {
+  const auto& r = channel();
+  gs::write_open_channel_analysis(r.dir, r.analysis);
+  for (const char* f : {"summary.toml", "profiles.csv", "series.csv"})
+    EXPECT_TRUE(fs::exists(r.dir / "analysis" / f)) << f;
+  EXPECT_TRUE(r.analysis.log_law_ok) << r.analysis.fit_message;
+}
+
+}  // namespace
