@@ -65,7 +65,12 @@ Result run(const Options& o, int threads) {
   Result best{};
   best.seconds = 1e300;
   for (int rep = 0; rep < o.repeat; ++rep) {
-    gs::SimState trial = state;  // the same state each time
+    // The same state each time (a state with fixes is not copyable; this one has none).
+    gs::SimState trial(state.particles, state.domain, state.fluid, state.discretisation, 0.1);
+    trial.neighbours = state.neighbours;
+    trial.time_step = state.time_step;
+    trial.time = state.time;
+    trial.step = state.step;
     gs::wcsph::WcsphScheme s2 = scheme;
     s2.times().reset();
     const std::size_t builds0 = trial.neighbours.builds();

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "boundaries/imaginary_wall.hpp"
+#include "boundaries/porous_inflow.hpp"
 #include "isph/force_rates.hpp"
 #include "sim/pair_sweep.hpp"
 
@@ -76,6 +78,21 @@ void IsphScheme::sweep_forces(SimState& state) {
   stress_.finish_sweep(state);
 }
 
+void IsphScheme::set_open_boundaries(const SimState& state) {
+  const auto* inflow = state.fixes.find<PorousInflow>();
+  const auto* outflow = state.fixes.find<ImaginaryWallOutflow>();
+  if (!inflow && !outflow) return;
+  const double rho_g = state.fluid.rho0 * std::abs(state.fluid.gz), far = 1e30;
+  open_regions_.clear();
+  if (inflow)
+    open_regions_.push_back(
+        {-far, inflow->spec().x_in, inflow->spec().surface, rho_g, inflow->spec().velocity_at(state.time)});
+  if (outflow)
+    open_regions_.push_back(
+        {outflow->spec().x_out, far, outflow->spec().z_b + outflow->wall_height(), rho_g, std::nullopt});
+  projection_->set_open_regions(open_regions_);
+}
+
 StepInfo IsphScheme::advance(SimState& state) {
   auto& ps = state.particles;
   auto& nl = state.neighbours;
@@ -108,11 +125,12 @@ StepInfo IsphScheme::advance(SimState& state) {
   const double rho0 = state.fluid.rho0;
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
-    const bool fluid = ps.kind[i] == Kind::Fluid;
+    // Inflow dummies are fluid to the mesh, with their prescribed velocity.
+    const bool fluid = ps.kind[i] == Kind::Fluid, dummy = ps.kind[i] == Kind::Inflow;
     const double implicit = 1.0 / (1.0 + dt * drag_[i]);
-    us_[i] = fluid ? (ps.u[i] + dt * ax_[i]) * implicit : 0.0;
+    us_[i] = fluid ? (ps.u[i] + dt * ax_[i]) * implicit : (dummy ? ps.u[i] : 0.0);
     ws_[i] = fluid ? (ps.w[i] + dt * az_[i]) * implicit : 0.0;
-    fluid_volume_[i] = fluid ? ps.m[i] / (rho0 * ps.phi[i]) : 0.0;
+    fluid_volume_[i] = fluid || dummy ? ps.m[i] / (rho0 * ps.phi[i]) : 0.0;
     wall_volume_[i] = ps.kind[i] == Kind::Wall ? ps.m[i] / rho0 : 0.0;
   }
   times_.mark(Phase::Integration);
@@ -123,6 +141,7 @@ StepInfo IsphScheme::advance(SimState& state) {
   const std::span<const double> phi = porous ? std::span<const double>(ps.phi) : std::span<const double>(),
                                 drag = porous ? std::span<const double>(drag_) : std::span<const double>();
   const mesh::ParticleView view{ps.x, ps.z, us_, ws_, fluid_volume_, wall_volume_, phi, drag, nl.smoothing_scale()};
+  set_open_boundaries(state);
   const double gamma = params_.volume_relaxation_time > 0.0 ? std::min(1.0, dt / params_.volume_relaxation_time) : 0.0;
   const mesh::PoissonSystem& system =
       projection_->assemble(view, dt, {rho0, gamma, mesh::ProjectionParameters{}.min_theta});
@@ -188,6 +207,21 @@ std::string IsphScheme::summary_toml() const {
 
 void IsphScheme::snapshot_fields(const SimState& state, std::vector<io::ScalarField>& fields) {
   if (state.turbulence) stress_.add_snapshot_field(state.particles.size(), fields);
+}
+
+void IsphScheme::save(io::CheckpointWriter& w) const {
+  io::CheckpointWriter stress = w.section("turbulent_stress");
+  stress_.save(stress);
+  w.reals("mesh_pressure", pressure_);
+}
+
+void IsphScheme::load(const io::CheckpointReader& r) {
+  stress_.load(r.section("turbulent_stress"));
+  std::vector<double> p = r.reals("mesh_pressure");
+  if (p.size() != pressure_.size())
+    throw std::runtime_error(fmt::format("{}: the checkpoint's mesh has {} cells, this case's {}", r.path().string(),
+                                         p.size(), pressure_.size()));
+  pressure_ = std::move(p);
 }
 
 std::size_t IsphScheme::bytes() const {

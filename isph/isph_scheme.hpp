@@ -42,10 +42,18 @@ class IsphScheme final : public PressureScheme {
   [[nodiscard]] std::string summary_toml() const override;
   [[nodiscard]] std::size_t bytes() const override;
   void snapshot_fields(const SimState& state, std::vector<io::ScalarField>& fields) override;
+  // The turbulent stress and the mesh pressure, the next solve's initial guess (PETSc's iterations
+  // start from it). The mesh itself is the one initialise() lays over the set-up's particles.
+  void save(io::CheckpointWriter& w) const override;
+  void load(const io::CheckpointReader& r) override;
   [[nodiscard]] const mesh::Projection& projection() const { return *projection_; }
   [[nodiscard]] const mesh::SolveReport& last_solve() const { return last_solve_; }
 
  private:
+  // The porous inflow and the imaginary wall, if the state has them, as open regions of the mesh: the
+  // inflow with its velocity U_in through X_in, the wall with its hydrostatic pressure (instead of
+  // Eq. 8's force, which the outflow then leaves out).
+  void set_open_boundaries(const SimState& state);
   void resize(std::size_t n);
   // Gravity plus the pair terms of Eq. (2) without pressure, into ax_, az_.
   void sweep_forces(SimState& state);
@@ -59,6 +67,7 @@ class IsphScheme final : public PressureScheme {
   TurbulentStressField stress_;
   std::vector<double> ax_, az_, us_, ws_, drag_, fluid_volume_, wall_volume_;
   std::vector<double> pressure_;  // on the mesh cells, the initial guess of the next solve
+  std::vector<mesh::OpenRegion> open_regions_;
 };
 
 }  // namespace gs::isph

@@ -34,6 +34,7 @@ void Projection::classify() {
     type_[c] = f_.wall_fill[c] >= 0.5 ? CellType::Solid : (psi_[c] >= 0.0 ? CellType::Fluid : CellType::Air);
   }
   fill_enclosed_voids();
+  apply_open_regions();
   // A closed or fully periodic body of fluid fixes its pressure level at one cell.
   pinned_ = -1;
   long first = -1;
@@ -43,9 +44,27 @@ void Projection::classify() {
       if (type_[c] != CellType::Fluid) continue;
       if (first < 0) first = static_cast<long>(c);
       for (const auto& [di, dk] : {std::pair{1, 0}, {-1, 0}, {0, 1}, {0, -1}})
-        if (across(i, k, di, dk).type == CellType::Air) return;
+        if (const CellType t = across(i, k, di, dk).type; t == CellType::Air || t == CellType::Open) return;
     }
   pinned_ = first;
+}
+
+void Projection::apply_open_regions() {
+  p_open_.assign(grid_.cells(), 0.0);
+  for (const OpenRegion& r : open_regions_)
+    for (int i = 0; i < grid_.nx; ++i) {
+      const double xc = grid_.x0 + (i + 0.5) * grid_.dx;
+      if (xc < r.x_lo || xc >= r.x_hi) continue;
+      for (int k = 0; k < grid_.nz; ++k) {
+        const std::size_t c = grid_.cell(i, k);
+        if (type_[c] == CellType::Solid) continue;
+        const double zc = grid_.z0 + (k + 0.5) * grid_.dx;
+        type_[c] = zc >= r.surface ? CellType::Air : (r.velocity ? CellType::Inlet : CellType::Open);
+        p_open_[c] = r.rho_g * std::max(0.0, r.surface - zc);
+      }
+    }
+  for (const OpenRegion& r : open_regions_)
+    if (r.velocity) inlet_velocity_ = *r.velocity;
 }
 
 void Projection::fill_enclosed_voids() {
@@ -91,7 +110,9 @@ bool Projection::away_from_air(int i, int k) const {
   const int r = std::max(1, static_cast<int>(std::ceil(1.5 * transfer_.max_scale() - 0.5)));
   for (int dk = -r; dk <= r; ++dk)
     for (int di = -r; di <= r; ++di)
-      if (across(i, k, di, dk).type == CellType::Air) return false;
+      if (const CellType t = across(i, k, di, dk).type;
+          t == CellType::Air || t == CellType::Open || t == CellType::Inlet)
+        return false;
   return true;
 }
 
@@ -169,9 +190,18 @@ const PoissonSystem& Projection::build_system(double dt, const ProjectionParamet
         const Across n = across(i, k, f.di, f.dk);
         phi_c += 0.25 * f.phi;
         if (n.type == CellType::Solid) continue;  // no flux through a wall
+        if (n.type == CellType::Inlet) {          // the inflow's flux, no pressure coupling
+          if (f.di != 0) div += f.sign * f.phi * inlet_velocity_ * inv_dx;
+          continue;
+        }
         div += f.sign * f.phi * f.u * inv_dx;
         if (n.type == CellType::Air) {
           system_.diag[c] += f.beta * inv_dx2 / theta(c, n.cell);
+          continue;
+        }
+        if (n.type == CellType::Open) {  // Dirichlet at the open cell's centre
+          system_.diag[c] += f.beta * inv_dx2;
+          system_.rhs[c] += f.beta * inv_dx2 * p_open_[static_cast<std::size_t>(n.cell)];
           continue;
         }
         system_.diag[c] += f.beta * inv_dx2;
@@ -180,7 +210,7 @@ const PoissonSystem& Projection::build_system(double dt, const ProjectionParamet
       double rhs = -div / dt;
       if (params_.volume_relaxation > 0.0 && away_from_air(i, k))
         rhs += params_.volume_relaxation * phi_c * (f_.fill[c] + f_.wall_fill[c] - 1.0) / (dt * dt);
-      system_.rhs[c] = rhs;
+      system_.rhs[c] += rhs;
     }
   return system_;
 }
@@ -194,15 +224,25 @@ void Projection::set_pressure(const std::vector<double>& p) {
 void Projection::face_gradients() {
   const double inv_dx = 1.0 / grid_.dx;
   // Gradient across a face from the lower cell l to the upper cell r (in x or z).
-  auto gradient = [&](long l, CellType tl, long r, CellType tr, double u, double k) {
+  auto gradient = [&](long l, CellType tl, long r, CellType tr, double u, double k, double u_inlet) {
     const double stop = params_.rho * (1.0 + dt_ * std::max(0.0, k)) * u / dt_;  // u_n -> 0 at a wall
+    const double inlet_stop = params_.rho * (1.0 + dt_ * std::max(0.0, k)) * (u - u_inlet) / dt_;
     const bool fl = tl == CellType::Fluid, fr = tr == CellType::Fluid;
     if (fl && fr) return (p_[static_cast<std::size_t>(r)] - p_[static_cast<std::size_t>(l)]) * inv_dx;
+    // An open cell's pressure is known: a face with fluid or open cells on both sides takes the difference.
+    const bool ol = tl == CellType::Open, orr = tr == CellType::Open;
+    if ((fl || ol) && (fr || orr)) {
+      const double pl = ol ? p_open_[static_cast<std::size_t>(l)] : p_[static_cast<std::size_t>(l)];
+      const double pr = orr ? p_open_[static_cast<std::size_t>(r)] : p_[static_cast<std::size_t>(r)];
+      return (pr - pl) * inv_dx;
+    }
     if (fl && tr == CellType::Air)
       return -p_[static_cast<std::size_t>(l)] * inv_dx / theta(static_cast<std::size_t>(l), r);
     if (fr && tl == CellType::Air)
       return p_[static_cast<std::size_t>(r)] * inv_dx / theta(static_cast<std::size_t>(r), l);
     if ((fl || fr) && (tl == CellType::Solid || tr == CellType::Solid)) return stop;
+    // At an inlet face the velocity becomes the inflow's (its normal component; zero across z-faces).
+    if ((fl || fr) && (tl == CellType::Inlet || tr == CellType::Inlet)) return inlet_stop;
     if (tl == CellType::Air && tr == CellType::Solid) return std::max(0.0, stop);  // only into the wall
     if (tl == CellType::Solid && tr == CellType::Air) return std::min(0.0, stop);
     return 0.0;
@@ -213,15 +253,15 @@ void Projection::face_gradients() {
     for (int i = 0; i < grid_.nodes_x(Staggering::XFace); ++i) {
       const Across l = across(i, k, -1, 0), r = across(i - 1, k, 1, 0);
       const std::size_t f = grid_.node(Staggering::XFace, i, k);
-      gx_[f] =
-          gradient(l.cell, l.type, r.cell, r.type, wall_velocity(Staggering::XFace, i, k, l.type, r.type), f_.kx[f]);
+      gx_[f] = gradient(l.cell, l.type, r.cell, r.type, wall_velocity(Staggering::XFace, i, k, l.type, r.type),
+                        f_.kx[f], inlet_velocity_);
     }
   for (int k = 0; k < grid_.nodes_z(Staggering::ZFace); ++k)
     for (int i = 0; i < grid_.nx; ++i) {
       const Across l = across(i, k, 0, -1), r = across(i, k - 1, 0, 1);
       const std::size_t f = grid_.node(Staggering::ZFace, i, k);
-      gz_[f] =
-          gradient(l.cell, l.type, r.cell, r.type, wall_velocity(Staggering::ZFace, i, k, l.type, r.type), f_.kz[f]);
+      gz_[f] = gradient(l.cell, l.type, r.cell, r.type, wall_velocity(Staggering::ZFace, i, k, l.type, r.type),
+                        f_.kz[f], 0.0);
     }
   extrapolate_gradient(Staggering::XFace, gx_);
   extrapolate_gradient(Staggering::ZFace, gz_);
@@ -283,6 +323,10 @@ void Projection::extend_pressure() {
       const std::size_t c = grid_.cell(i, k);
       if (type_[c] == CellType::Fluid) {
         p_ext_[c] = p_[c];
+        continue;
+      }
+      if (type_[c] == CellType::Open) {
+        p_ext_[c] = p_open_[c];
         continue;
       }
       // From each fluid neighbour n: p_c = p_n + g (x_c - x_n). Into air, g is the ghost-fluid
@@ -354,8 +398,12 @@ double Projection::corrected_divergence(int i, int k) const {
   for (int s = 0; s < 2; ++s) {
     const double sign = s == 0 ? 1.0 : -1.0;
     const std::size_t fx = faces_x[s], fz = faces_z[s];
-    if (nx[s].type != CellType::Solid) div += sign * (f_.phix[fx] * f_.ux[fx] - dt_ * betax_[fx] * gx_[fx]);
-    if (nz[s].type != CellType::Solid) div += sign * (f_.phiz[fz] * f_.uz[fz] - dt_ * betaz_[fz] * gz_[fz]);
+    if (nx[s].type == CellType::Inlet)
+      div += sign * f_.phix[fx] * inlet_velocity_;
+    else if (nx[s].type != CellType::Solid)
+      div += sign * (f_.phix[fx] * f_.ux[fx] - dt_ * betax_[fx] * gx_[fx]);
+    if (nz[s].type != CellType::Solid && nz[s].type != CellType::Inlet)
+      div += sign * (f_.phiz[fz] * f_.uz[fz] - dt_ * betaz_[fz] * gz_[fz]);
   }
   return div / grid_.dx;
 }

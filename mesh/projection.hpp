@@ -24,6 +24,13 @@
 //                wall, rho (1 + dt K) u*_n / dt (hydrostatic in still water).
 // Outside the grid is air above its top and solid elsewhere. A system with no free surface has its
 // first fluid cell pinned to p = 0.
+//
+// Open regions (set_open_regions) stand for open boundaries; their cells that are not solid are open
+// below the region's surface and air above it. A pressure region supplies its hydrostatic pressure,
+// p = rho g (surface - z) (Dirichlet cells: fluid-open faces take the difference of the two
+// pressures): the imaginary wall of the open channel. A velocity region supplies the normal velocity
+// of its faces with the fluid (a Neumann face that lets the flux phi u_in through and stops u - u_in):
+// the porous inflow. Near an open cell the fill is truncated, so there is no volume relaxation.
 #include <cstdint>
 #include <optional>
 #include <span>
@@ -34,7 +41,15 @@
 
 namespace gs::mesh {
 
-enum class CellType : std::uint8_t { Fluid = 0, Air = 1, Solid = 2 };
+enum class CellType : std::uint8_t { Fluid = 0, Air = 1, Solid = 2, Open = 3, Inlet = 4 };
+
+// An open boundary over the cells whose centres lie in [x_lo, x_hi), below `surface` (air above):
+// with velocity unset, pressure cells with p = rho_g (surface - z); with a velocity, inlet cells
+// whose faces with the fluid carry that streamwise velocity.
+struct OpenRegion {
+  double x_lo, x_hi, surface, rho_g;
+  std::optional<double> velocity;
+};
 
 // What the mesh reads from the particles (all spans of the particle count).
 struct ParticleView {
@@ -68,6 +83,8 @@ class Projection {
   const PoissonSystem& assemble(const ParticleView& particles, double dt, const ProjectionParameters& params);
   // The same from fields already on the mesh (the particle version's second half; tests).
   const PoissonSystem& assemble(MeshFields fields, double dt, const ProjectionParameters& params);
+  // The open boundaries of the next assemble() (none by default).
+  void set_open_regions(std::span<const OpenRegion> regions) { open_regions_.assign(regions.begin(), regions.end()); }
   // Takes the solution of the system: face gradients and the pressure extended into air and solid cells.
   // The particles of assemble() must still be there.
   void set_pressure(const std::vector<double>& p);
@@ -103,6 +120,8 @@ class Projection {
   [[nodiscard]] double theta(std::size_t c, long n) const;
   const PoissonSystem& build_system(double dt, const ProjectionParameters& params);
   void classify();
+  // Open regions override the fluid and air cells they cover.
+  void apply_open_regions();
   // Small regions of air cells that the air above the mesh does not reach become fluid.
   void fill_enclosed_voids();
   // No air cell within the transfers' reach of (i, k): the fill there measures compression only.
@@ -127,6 +146,9 @@ class Projection {
   std::vector<long> region_;
   std::vector<unsigned char> seen_;
   long pinned_ = -1;
+  std::vector<OpenRegion> open_regions_;
+  std::vector<double> p_open_;  // per cell: the open cell's pressure (unused elsewhere)
+  double inlet_velocity_ = 0.0;
   std::vector<double> betax_, betaz_, gx_, gz_;  // per face: beta, gradient of p
   std::vector<double> p_, p_ext_, scratch_;
   PoissonSystem system_;

@@ -28,6 +28,12 @@ foreach(src ${GRAVELSPH_VERIFICATION_TESTS})
   endforeach()
 endforeach()
 
+# A run killed with SIGKILL and resumed from its checkpoint gives the uninterrupted run bit-for-bit.
+add_test(NAME Checkpoint.ResumedRunMatchesUninterrupted
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/checkpoint_resume_matches.sh $<TARGET_FILE:gravelsph> ${CMAKE_SOURCE_DIR})
+set_tests_properties(Checkpoint.ResumedRunMatchesUninterrupted PROPERTIES LABELS unit TIMEOUT 300
+                     ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=passive")
+
 # The PETSc solve on 1 and 2 MPI ranks gives the same pressure (runs under mpirun).
 add_executable(gravelsph_mpi_same_pressure mpi_same_pressure.cpp)
 target_link_libraries(gravelsph_mpi_same_pressure PRIVATE gravelsph_lib)

@@ -67,7 +67,7 @@ TEST(GridAverage, ColumnIntegralOfTheSmoothedFluxIsTheDischarge) {
   double q = 0.0;
   for (int j = 0; j < g.nz; ++j) q += a.sums[0][g.nz + j] * g.dz;
   const double exact = 0.2 * depth + 1.5 * depth * depth;  // integral of 0.2 + 3 z from 0 to the depth
-  EXPECT_NEAR(q, exact, 3e-3 * exact);  // the quadrature of a field smoothed over h = 1.2 dz
+  EXPECT_NEAR(q, exact, 3e-3 * exact);                     // the quadrature of a field smoothed over h = 1.2 dz
 }
 
 }  // namespace

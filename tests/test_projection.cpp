@@ -121,4 +121,72 @@ TEST(Projection, ParticlesStayOutOfWallCells) {
   EXPECT_EQ(u2, 1.0);
 }
 
+// Open boundaries that supply a hydrostatic pressure (the open channel's inflow and imaginary wall):
+// with the fluid's own surface on both, still water stays hydrostatic in the fluid between them; with a
+// lower surface downstream, the pressure at the open faces is the open cells' and the flow is driven
+// downstream across both.
+TEST(Projection, OpenRegionsImposeTheirHydrostaticPressure) {
+  Tank t;
+  MeshFields f = t.fields();
+  for (double& w : f.uz) w = -g * dt;
+  const double surface = (t.top + 1) * t.grid.dx, x_in = 0.04, x_out = 0.16;
+  gs::mesh::Projection proj(t.grid);
+  const std::vector<gs::mesh::OpenRegion> level{{-1.0, x_in, surface, rho * g, std::nullopt},
+                                                {x_out, 1.0, surface, rho * g, std::nullopt}};
+  proj.set_open_regions(level);
+  const auto& system = proj.assemble(f, dt, {rho, 0.0, 0.01});
+  std::vector<double> p;
+  gs::mesh::make_linear_solver("cholmod")->solve(system, p);
+  proj.set_pressure(p);
+  EXPECT_EQ(proj.types()[t.grid.cell(2, 5)], CellType::Open);
+  EXPECT_EQ(proj.types()[t.grid.cell(2, t.top + 2)], CellType::Air);
+  EXPECT_EQ(proj.types()[t.grid.cell(0, 5)], CellType::Solid);
+  for (int k = 1; k <= t.top; ++k)
+    for (int i = 4; i < 16; ++i) {
+      const double z = t.grid.node_z(Staggering::Centre, k);
+      ASSERT_NEAR(p[t.grid.cell(i, k)], rho * g * (surface - z), 1e-9 * rho * g * surface) << i << ", " << k;
+      EXPECT_NEAR(proj.pressure(t.grid.node_x(Staggering::Centre, i), z), rho * g * (surface - z),
+                  1e-9 * rho * g * surface);
+    }
+  // A lower wall downstream: the pressure falls towards it and pushes the water that way.
+  const std::vector<gs::mesh::OpenRegion> lower_wall{{-1.0, x_in, surface, rho * g, std::nullopt},
+                                                     {x_out, 1.0, surface - 0.03, rho * g, std::nullopt}};
+  proj.set_open_regions(lower_wall);
+  const auto& lower = proj.assemble(f, dt, {rho, 0.0, 0.01});
+  gs::mesh::make_linear_solver("cholmod")->solve(lower, p);
+  proj.set_pressure(p);
+  for (int k = 1; k <= t.top - 4; ++k)
+    for (int i = 5; i < 15; ++i) {
+      EXPECT_LT(proj.grad_x(t.grid.node_x(Staggering::XFace, i), t.grid.node_z(Staggering::Centre, k)), 0.0)
+          << i << ", " << k;
+    }
+}
+
+// An inlet region lets its velocity through its faces with the fluid: the corrected flux is
+// divergence-free with the inflow's flux entering, and the face velocity at the inlet is the inflow's.
+TEST(Projection, InletRegionLetsItsFluxInAndKeepsTheFlowDivergenceFree) {
+  Tank t;
+  MeshFields f = t.fields();
+  for (double& w : f.uz) w = -g * dt;
+  const double surface = (t.top + 1) * t.grid.dx, u_in = 0.3;
+  gs::mesh::Projection proj(t.grid);
+  const std::vector<gs::mesh::OpenRegion> regions{{-1.0, 0.04, surface, rho * g, u_in},
+                                                  {0.16, 1.0, surface, rho * g, std::nullopt}};
+  proj.set_open_regions(regions);
+  const auto& system = proj.assemble(f, dt, {rho, 0.0, 0.01});
+  std::vector<double> p;
+  gs::mesh::make_linear_solver("cholmod")->solve(system, p);
+  proj.set_pressure(p);
+  EXPECT_EQ(proj.types()[t.grid.cell(2, 5)], CellType::Inlet);
+  double largest = 0.0;
+  for (int k = 1; k <= t.top; ++k)
+    for (int i = 4; i < 16; ++i) largest = std::max(largest, std::abs(proj.corrected_divergence(i, k)));
+  EXPECT_LT(largest, 1e-9);
+  // The fluid accelerates from rest towards the inflow's speed: u = u* - dt/rho grad p at the inlet face.
+  const std::size_t face = t.grid.node(Staggering::XFace, 4, 5);
+  EXPECT_NEAR(
+      f.ux[face] - dt / rho * proj.grad_x(t.grid.node_x(Staggering::XFace, 4), t.grid.node_z(Staggering::Centre, 5)),
+      u_in, 0.05 * u_in);
+}
+
 }  // namespace

@@ -72,8 +72,8 @@ TEST(VerificationOpenChannel, ReachesASteadyState) {
 
 TEST(VerificationOpenChannel, DischargeThroughTheMeasuringSectionIsTheInflows) {
   const auto& a = channel().analysis;
-  std::printf("q at X_m = %.5f m^2/s against q = %.5f m^2/s (%+.2f %%); depth %.4f m, H_ow %.4f m\n",
-              a.discharge_x_m, a.discharge_in, 100 * a.discharge_error, a.depth, a.wall_height);
+  std::printf("q at X_m = %.5f m^2/s against q = %.5f m^2/s (%+.2f %%); depth %.4f m, H_ow %.4f m\n", a.discharge_x_m,
+              a.discharge_in, 100 * a.discharge_error, a.depth, a.wall_height);
   EXPECT_LT(std::abs(a.discharge_error), 0.05);
 }
 

@@ -248,6 +248,16 @@ void WcsphScheme::snapshot_fields(const SimState& state, std::vector<io::ScalarF
   if (state.turbulence) stress_.add_snapshot_field(state.particles.size(), fields);
 }
 
+void WcsphScheme::save(io::CheckpointWriter& w) const {
+  io::CheckpointWriter stress = w.section("turbulent_stress");
+  stress_.save(stress);
+}
+
+void WcsphScheme::load(const io::CheckpointReader& r) {
+  stress_.load(r.section("turbulent_stress"));
+  rates_preset_ = false;
+}
+
 std::size_t WcsphScheme::bytes() const {
   std::size_t b = 0;
   for (const auto* v : {&drho_, &ax_, &az_, &x0_, &z0_, &u0_, &w0_, &rho0_, &drag_, &p_pair_, &rho_diff_})

@@ -41,6 +41,10 @@ class WcsphScheme final : public PressureScheme {
   // With a turbulence closure: "modelled_shear_stress", rho nu_t (du/dz + dw/dx) = -tau_xz (Pa),
   // from the last sweep (zero before the first step).
   void snapshot_fields(const SimState& state, std::vector<io::ScalarField>& fields) override;
+  // The turbulent stress. The other arrays are set afresh each step: the preset rates are the body
+  // force alone, which the first sweep after a load presets again to the same values.
+  void save(io::CheckpointWriter& w) const override;
+  void load(const io::CheckpointReader& r) override;
   [[nodiscard]] const Parameters& parameters() const { return params_; }
 
  private:

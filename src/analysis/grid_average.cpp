@@ -43,8 +43,7 @@ double grid_surface(const GridColumns& grid, const GridAverages& a, int column) 
   const std::size_t base = static_cast<std::size_t>(column) * static_cast<std::size_t>(grid.nz);
   for (int j = grid.nz - 1; j > 0; --j) {
     const double above = a.fill[base + j], below = a.fill[base + j - 1];
-    if (above < 0.5 && below >= 0.5)
-      return grid.z0 + (j - 1) * grid.dz + grid.dz * (below - 0.5) / (below - above);
+    if (above < 0.5 && below >= 0.5) return grid.z0 + (j - 1) * grid.dz + grid.dz * (below - 0.5) / (below - above);
   }
   return a.fill[base + grid.nz - 1] >= 0.5 ? grid.z0 + (grid.nz - 1) * grid.dz
                                            : std::numeric_limits<double>::quiet_NaN();

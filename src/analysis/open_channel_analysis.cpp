@@ -166,8 +166,8 @@ ReferenceProfile read_reference_profile(const fs::path& csv) {
       continue;
     }
     if (v.size() < 2 || (has_gradient && v.size() < 3))
-      throw std::runtime_error(
-          fmt::format("{}:{}: expected z [m], u [m/s]{} per line", csv.string(), line_no, has_gradient ? ", dudz" : ""));
+      throw std::runtime_error(fmt::format("{}:{}: expected z [m], u [m/s]{} per line", csv.string(), line_no,
+                                           has_gradient ? ", dudz" : ""));
     if (!r.z.empty() && v[0] <= r.z.back())
       throw std::runtime_error(fmt::format("{}:{}: z must increase down the file", csv.string(), line_no));
     r.z.push_back(v[0]);
@@ -182,8 +182,8 @@ ReferenceProfile read_reference_profile(const fs::path& csv) {
 OpenChannelAnalysis analyse_open_channel(const fs::path& run, const OpenChannelAnalysisOptions& options) {
   const auto c = config::CaseFile::load(run / "resolved.toml", case_schema());
   if (c.string("geometry.type") != "open_channel")
-    throw std::invalid_argument(fmt::format("{}: analyse needs an open-channel run (geometry.type = \"open_channel\")",
-                                            run.string()));
+    throw std::invalid_argument(
+        fmt::format("{}: analyse needs an open-channel run (geometry.type = \"open_channel\")", run.string()));
   const BedClosures bed = bed_closures(c);
   const OpenChannelSpec spec = open_channel_spec(c, bed);
   const double l0 = c.real("numerics.particle_spacing"), h = c.real("numerics.smoothing_ratio") * l0;
@@ -264,7 +264,8 @@ OpenChannelAnalysis analyse_open_channel(const fs::path& run, const OpenChannelA
     if (s.time < a.window_start - 1e-9 || s.time > a.window_end + 1e-9) continue;
     ++a.snapshots;
     for (int k = 0; k < 3; ++k) ubar_window[k].push_back(q[k] / (surf[k] - a.z_b));
-    for (std::size_t col = 0; col < grid.x.size(); ++col) surface_sum[col] += grid_surface(grid, avg, static_cast<int>(col));
+    for (std::size_t col = 0; col < grid.x.size(); ++col)
+      surface_sum[col] += grid_surface(grid, avg, static_cast<int>(col));
     for (std::size_t j = 0; j < nodes; ++j) {
       const std::size_t m = static_cast<std::size_t>(col_m) * nodes + j;
       if (std::isfinite(avg.fields[U][m])) {
@@ -275,7 +276,8 @@ OpenChannelAnalysis analyse_open_channel(const fs::path& run, const OpenChannelA
         sum_mod[j] += avg.fields[MODELLED][m];
         sum_phi[j] += avg.fields[PHI][m];
       }
-      const std::size_t l = static_cast<std::size_t>(col_l) * nodes + j, r = static_cast<std::size_t>(col_r) * nodes + j;
+      const std::size_t l = static_cast<std::size_t>(col_l) * nodes + j,
+                        r = static_cast<std::size_t>(col_r) * nodes + j;
       if (std::isfinite(avg.fields[U][l])) ++wet_l[j], sum_u_l[j] += avg.fields[U][l];
       if (std::isfinite(avg.fields[U][r])) ++wet_r[j], sum_u_r[j] += avg.fields[U][r];
       for (std::size_t col = 0; col < grid.x.size(); ++col) {
@@ -286,9 +288,10 @@ OpenChannelAnalysis analyse_open_channel(const fs::path& run, const OpenChannelA
     window.push_back(std::move(zone));
   }
   if (a.snapshots == 0)
-    throw std::runtime_error(fmt::format("{}: no snapshot between t = {:g} and {:g} s (the last is at {:g} s); give "
-                                         "the window with --from and --to",
-                                         run.string(), a.window_start, a.window_end, a.time.back()));
+    throw std::runtime_error(
+        fmt::format("{}: no snapshot between t = {:g} and {:g} s (the last is at {:g} s); give "
+                    "the window with --from and --to",
+                    run.string(), a.window_start, a.window_end, a.time.back()));
 
   // Steadiness and uniformity.
   a.steady_from = steady_from(a.time, a.depth_series, a.ubar_series, a.depth_change, a.velocity_change);
@@ -417,17 +420,18 @@ void write_open_channel_analysis(const fs::path& run, const OpenChannelAnalysis&
   const fs::path dir = run / "analysis";
   fs::create_directories(dir);
   auto value = [](double v) { return std::isfinite(v) ? fmt::format("{:.6g}", v) : std::string("nan"); };
-  std::string t = fmt::format("# gravelsph analyse: the measuring zone of {} (paper Sections 5.1, 5.3-5.5)\n",
-                              run.string());
-  t += fmt::format("\n[run]\ncase = \"{}\"\nscheme = \"{}\"\nl0 = {}\nwindow_start = {}\nwindow_end = {}\nsnapshots = {}\n",
-                   a.case_name, a.scheme, value(a.l0), value(a.window_start), value(a.window_end), a.snapshots);
+  std::string t =
+      fmt::format("# gravelsph analyse: the measuring zone of {} (paper Sections 5.1, 5.3-5.5)\n", run.string());
+  t += fmt::format(
+      "\n[run]\ncase = \"{}\"\nscheme = \"{}\"\nl0 = {}\nwindow_start = {}\nwindow_end = {}\nsnapshots = {}\n",
+      a.case_name, a.scheme, value(a.l0), value(a.window_start), value(a.window_end), a.snapshots);
   t += fmt::format(
       "\n[zone]\nx_in = {}\nx_1 = {}\nx_2 = {}\nx_out = {}\nx_l = {}\nx_m = {}\nx_r = {}\nz_b = {}\nz_t = {}\nz_c = "
       "{}\nz_a = {}\nz_ws = {}\ngrid_spacing = {}\n",
-      value(a.x_in), value(a.x_1), value(a.x_2), value(a.x_out), value(a.x_l), value(a.x_m), value(a.x_r),
-      value(a.z_b), value(a.z_t), value(a.z_c), value(a.z_a), value(a.z_ws), value(a.grid_spacing));
-  t += fmt::format("\n[steadiness]\nsteady = {}\nsteady_from = {}\ndepth_change = {}\nvelocity_change = {}\n",
-                   a.steady, value(a.steady_from), value(a.depth_change), value(a.velocity_change));
+      value(a.x_in), value(a.x_1), value(a.x_2), value(a.x_out), value(a.x_l), value(a.x_m), value(a.x_r), value(a.z_b),
+      value(a.z_t), value(a.z_c), value(a.z_a), value(a.z_ws), value(a.grid_spacing));
+  t += fmt::format("\n[steadiness]\nsteady = {}\nsteady_from = {}\ndepth_change = {}\nvelocity_change = {}\n", a.steady,
+                   value(a.steady_from), value(a.depth_change), value(a.velocity_change));
   t += fmt::format("\n[uniformity]\nubar_x_l = {}\nubar_x_m = {}\nubar_x_r = {}\ndifference = {}\nuniform = {}\n",
                    value(a.ubar_x_l), value(a.ubar_x_m), value(a.ubar_x_r), value(a.uniformity), a.uniform);
   t += fmt::format(
@@ -444,50 +448,53 @@ void write_open_channel_analysis(const fs::path& run, const OpenChannelAnalysis&
                      value(a.sigmoid.alpha), value(a.sigmoid.beta), value(a.sigmoid.r2_lower),
                      value(a.sigmoid.r2_upper), value(a.sigmoid.r2));
   if (!a.fit_message.empty()) t += fmt::format("# fits: {}\n", a.fit_message);
-  t += fmt::format(
-      "\n[rmse]\nreference = \"{}\"\nu_roughness = {}\ndudz_roughness = {}\nu_free = {}\ndudz_free = {}\n", a.reference,
-      value(a.rmse_u_roughness), value(a.rmse_dudz_roughness), value(a.rmse_u_free), value(a.rmse_dudz_free));
+  t += fmt::format("\n[rmse]\nreference = \"{}\"\nu_roughness = {}\ndudz_roughness = {}\nu_free = {}\ndudz_free = {}\n",
+                   a.reference, value(a.rmse_u_roughness), value(a.rmse_dudz_roughness), value(a.rmse_u_free),
+                   value(a.rmse_dudz_free));
   t += fmt::format("\n[noise]\npressure = {}\nvelocity = {}\n", value(a.pressure_noise), value(a.velocity_scatter));
   std::ofstream(dir / "summary.toml") << t;
 
-  io::CsvWriter prof(dir / "profiles.csv",
-                     {"z [m]", "u [m/s]", "dudz [1/s]", "resolved_stress [Pa]", "modelled_stress [Pa]",
-                      "total_stress [Pa]", "u_x_l [m/s]", "u_x_r [m/s]", "porosity [-]", "u_reference [m/s]",
-                      "dudz_reference [1/s]"},
-                     fmt::format("time-averaged profiles at X_m = {:.4g} m over {:g} to {:g} s; reference: {}", a.x_m,
-                                 a.window_start, a.window_end, a.reference));
+  io::CsvWriter prof(
+      dir / "profiles.csv",
+      {"z [m]", "u [m/s]", "dudz [1/s]", "resolved_stress [Pa]", "modelled_stress [Pa]", "total_stress [Pa]",
+       "u_x_l [m/s]", "u_x_r [m/s]", "porosity [-]", "u_reference [m/s]", "dudz_reference [1/s]"},
+      fmt::format("time-averaged profiles at X_m = {:.4g} m over {:g} to {:g} s; reference: {}", a.x_m, a.window_start,
+                  a.window_end, a.reference));
   for (std::size_t j = 0; j < a.z.size(); ++j)
     prof.row({a.z[j], a.u[j], a.dudz[j], a.resolved[j], a.modelled[j], a.total[j], a.u_x_l[j], a.u_x_r[j], a.phi[j],
               a.u_reference[j], a.dudz_reference[j]});
-  io::CsvWriter ser(dir / "series.csv",
-                    {"time [s]", "depth_x_m [m]", "ubar_x_m [m/s]", "discharge_x_m [m^2/s]", "surface_x_l [m]",
-                     "surface_x_r [m]"},
-                    "per snapshot: depth, depth-averaged velocity and discharge at X_m; surface at X_l and X_r");
+  io::CsvWriter ser(
+      dir / "series.csv",
+      {"time [s]", "depth_x_m [m]", "ubar_x_m [m/s]", "discharge_x_m [m^2/s]", "surface_x_l [m]", "surface_x_r [m]"},
+      "per snapshot: depth, depth-averaged velocity and discharge at X_m; surface at X_l and X_r");
   for (std::size_t k = 0; k < a.time.size(); ++k)
-    ser.row({a.time[k], a.depth_series[k], a.ubar_series[k], a.discharge_series[k], a.surface_x_l[k], a.surface_x_r[k]});
+    ser.row(
+        {a.time[k], a.depth_series[k], a.ubar_series[k], a.discharge_series[k], a.surface_x_l[k], a.surface_x_r[k]});
 }
 
 std::string describe(const OpenChannelAnalysis& a) {
   auto pct = [](double v) { return std::isfinite(v) ? fmt::format("{:.2f} %", 100.0 * v) : std::string("n/a"); };
-  std::string s = fmt::format("{} ({}), window {:g} to {:g} s ({} snapshots)\n", a.case_name, a.scheme,
-                              a.window_start, a.window_end, a.snapshots);
+  std::string s = fmt::format("{} ({}), window {:g} to {:g} s ({} snapshots)\n", a.case_name, a.scheme, a.window_start,
+                              a.window_end, a.snapshots);
   s += fmt::format("  steady: {} (from t = {:.3g} s; last changes depth {}, velocity {})\n", a.steady ? "yes" : "no",
                    a.steady_from, pct(a.depth_change), pct(a.velocity_change));
   s += fmt::format("  uniform: {} (depth-averaged velocity at X_l, X_m, X_r {:.4f}, {:.4f}, {:.4f} m/s; {})\n",
                    a.uniform ? "yes" : "no", a.ubar_x_l, a.ubar_x_m, a.ubar_x_r, pct(a.uniformity));
-  s += fmt::format("  depth {:.4f} m (z_ws = {:.4f} m), discharge at X_m {:.5f} m^2/s against q = {:.5f} ({}), "
-                   "H_ow = {:.4f} m\n",
-                   a.depth, a.z_ws, a.discharge_x_m, a.discharge_in, pct(a.discharge_error), a.wall_height);
+  s += fmt::format(
+      "  depth {:.4f} m (z_ws = {:.4f} m), discharge at X_m {:.5f} m^2/s against q = {:.5f} ({}), "
+      "H_ow = {:.4f} m\n",
+      a.depth, a.z_ws, a.discharge_x_m, a.discharge_in, pct(a.discharge_error), a.wall_height);
   if (a.log_law_ok)
-    s += fmt::format("  log law: (z_d - z_t)/Delta_s = {:.3f}, u* = {:.4f} m/s, R^2 = {:.4f}\n",
-                     a.log_law.relative_z_d, a.log_law.u_star, a.log_law.r2);
+    s += fmt::format("  log law: (z_d - z_t)/Delta_s = {:.3f}, u* = {:.4f} m/s, R^2 = {:.4f}\n", a.log_law.relative_z_d,
+                     a.log_law.u_star, a.log_law.r2);
   if (a.sigmoid_ok)
     s += fmt::format("  sigmoid: alpha = {:.3f}, beta = {:.3f}, R^2 lower {:.3f}, upper {:.3f}\n", a.sigmoid.alpha,
                      a.sigmoid.beta, a.sigmoid.r2_lower, a.sigmoid.r2_upper);
   if (!a.fit_message.empty()) s += "  fits: " + a.fit_message + "\n";
-  s += fmt::format("  RMSE against {}: roughness layer u {:.4f} m/s, du/dz {:.3f} 1/s; free flow u {:.4f} m/s, "
-                   "du/dz {:.3f} 1/s\n",
-                   a.reference, a.rmse_u_roughness, a.rmse_dudz_roughness, a.rmse_u_free, a.rmse_dudz_free);
+  s += fmt::format(
+      "  RMSE against {}: roughness layer u {:.4f} m/s, du/dz {:.3f} 1/s; free flow u {:.4f} m/s, "
+      "du/dz {:.3f} 1/s\n",
+      a.reference, a.rmse_u_roughness, a.rmse_dudz_roughness, a.rmse_u_free, a.rmse_dudz_free);
   s += fmt::format("  noise: pressure {} of rho g (z_ws - z_b), velocity scatter {} of u*", pct(a.pressure_noise),
                    pct(a.velocity_scatter));
   return s;

@@ -6,8 +6,8 @@
 //     flux sum_b (m_b / rho_b) u_b W over the column, which counts the mass carried whatever the
 //     particles' nominal volumes add up to) and the depth-averaged velocity q / (z_ws - z_b);
 //   - steadiness: the means of depth and depth-averaged velocity at X_m over consecutive 5 s blocks
-//     changing by less than 2 % from some time on (reported as that time); uniformity: the depth-averaged time-mean velocity at
-//     X_l, X_m and X_r within 2 % of their mean;
+//     changing by less than 2 % from some time on (reported as that time); uniformity: the depth-averaged time-mean
+//     velocity at X_l, X_m and X_r within 2 % of their mean;
 //   - time-averaged profiles at X_m over the window: u, du/dz, the resolved shear stress
 //     -rho <u' w'> (u', w' the deviations at the node from its time mean), the modelled one and their
 //     sum; u at X_l and X_r;
@@ -27,8 +27,8 @@
 namespace gs {
 
 struct ReferenceProfile {
-  std::string name;                     // where it comes from, for the summary
-  std::vector<double> z, u, dudz;       // dudz: the reference's own, or its smoothed gradient
+  std::string name;                // where it comes from, for the summary
+  std::vector<double> z, u, dudz;  // dudz: the reference's own, or its smoothed gradient
 };
 
 // A measured profile: CSV with columns z [m], u [m/s] and optionally dudz [1/s]; without dudz the
@@ -39,7 +39,7 @@ ReferenceProfile read_reference_profile(const std::filesystem::path& csv);
 
 struct OpenChannelAnalysisOptions {
   double window_start = -1.0, window_end = -1.0;  // s; negative: the case's
-  std::string reference_csv;                       // empty: the column model at the run's own depth
+  std::string reference_csv;                      // empty: the column model at the run's own depth
 };
 
 struct OpenChannelAnalysis {

@@ -33,9 +33,9 @@ Observer open_channel_observer(const SimState& state, const OpenChannelGeometry&
   const double width = 8.0 * state.discretisation.l0;
   Observer o;
   o.file = "open_channel.csv";
-  o.columns = {"particles_in",          "mass_in [kg/m]",  "particles_out",   "mass_out [kg/m]",
-               "mass_back [kg/m]",      "fluid_mass [kg/m]", "mass_balance [kg/m]", "wall_height [m]",
-               "surface_x_l [m]",       "surface_x_m [m]", "surface_x_r [m]", "discharge_x_m [m^2/s]"};
+  o.columns = {"particles_in",     "mass_in [kg/m]",    "particles_out",       "mass_out [kg/m]",
+               "mass_back [kg/m]", "fluid_mass [kg/m]", "mass_balance [kg/m]", "wall_height [m]",
+               "surface_x_l [m]",  "surface_x_m [m]",   "surface_x_r [m]",     "discharge_x_m [m^2/s]"};
   o.measure = [=](const SimState& s) {
     const double held = fluid_mass(s.particles);
     return std::vector<double>{static_cast<double>(inflow->particles_in()),

@@ -28,6 +28,7 @@ void ImaginaryWallOutflow::before_neighbour_build(SimState& state) {
 }
 
 void ImaginaryWallOutflow::after_force(const SimState& state, double* ax, double* az) {
+  if (!spec_.pressure_force) return;
   const auto& ps = state.particles;
   const double h = state.discretisation.h, l0 = spec_.spacing, dv = l0 * l0;
   const double rho_g = state.fluid.rho0 * std::abs(state.fluid.gz), top = spec_.z_b + height_;

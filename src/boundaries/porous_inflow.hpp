@@ -21,12 +21,15 @@
 namespace gs {
 
 struct InflowSpec {
-  double x_in = 0.0;      // the inflow line X_in, m
-  double spacing = 0.0;   // streamwise spacing of the dummies, m
-  int layers = 3;         // dummy columns upstream of X_in
-  double velocity = 0.0;  // U_in, m/s
-  double ramp_time = 0.0; // s to reach U_in from rest; 0: U_in from the start
-  [[nodiscard]] double velocity_at(double t) const { return ramp_time > 0.0 && t < ramp_time ? velocity * t / ramp_time : velocity; }
+  double x_in = 0.0;       // the inflow line X_in, m
+  double spacing = 0.0;    // streamwise spacing of the dummies, m
+  int layers = 3;          // dummy columns upstream of X_in
+  double velocity = 0.0;   // U_in, m/s
+  double ramp_time = 0.0;  // s to reach U_in from rest; 0: U_in from the start
+  double surface = 0.0;    // the inflow's water surface, the level of the dummies' hydrostatic pressure, m
+  [[nodiscard]] double velocity_at(double t) const {
+    return ramp_time > 0.0 && t < ramp_time ? velocity * t / ramp_time : velocity;
+  }
 };
 
 class PorousInflow final : public Fix {

@@ -155,7 +155,8 @@ void inflow_section(config::Schema& s) {
                 "and velocity U_in = q / (phi_in H_t_in); the porosity stays phi_in up to X_1 = X_in + "
                 "transition_start H_c and reaches the bed's profile at X_2 = X_in + transition_end H_c, with "
                 "Ergun's coefficients upstream of X_2.");
-  s.real("inflow.porosity", 0.75, "-", "porosity phi_in of the inflow region (paper: 0.75)", Range{}.above(0).at_most(1))
+  s.real("inflow.porosity", 0.75, "-", "porosity phi_in of the inflow region (paper: 0.75)",
+         Range{}.above(0).at_most(1))
       .when("geometry.type", open_channel);
   s.real("inflow.depth_factor", 1.5, "-", "H_t_in = H_p + depth_factor (z_ws - z_t) (paper: 1.5)", Range{}.above(0))
       .when("geometry.type", open_channel);
@@ -195,8 +196,7 @@ void outflow_section(config::Schema& s) {
   s.real("outflow.control_gain", 0.5, "-", "rise of H_ow per unit drop of the surface from X_l to X_r",
          Range{}.above(0).at_most(5))
       .when("outflow.control", automatic);
-  s.real("outflow.control_tolerance", 0.002, "m", "surface drop and depth change counted as steady",
-         Range{}.above(0))
+  s.real("outflow.control_tolerance", 0.002, "m", "surface drop and depth change counted as steady", Range{}.above(0))
       .when("outflow.control", automatic);
   s.integer("outflow.control_settle", 3, "-", "steady intervals in a row before H_ow freezes", Range{}.at_least(1))
       .when("outflow.control", automatic);
@@ -257,8 +257,7 @@ void numerics_section(config::Schema& s) {
          Range{}.above(0).at_most(1));
   s.real("numerics.max_time_step", 1.0, "s", "upper bound of the time step", Range{}.above(0));
   s.real("numerics.max_density_variation", 0.2, "-",
-         "the run stops as unstable once |rho/rho0 - 1| of a fluid particle exceeds this",
-         Range{}.above(0))
+         "the run stops as unstable once |rho/rho0 - 1| of a fluid particle exceeds this", Range{}.above(0))
       .when("numerics.scheme", {"wcsph"});
   s.real("numerics.neighbour_skin", 0.1, "-",
          "extra neighbour-search radius as a fraction of the support; the list is rebuilt once particles may have "

@@ -98,10 +98,6 @@ void check_consistency(const config::CaseFile& c) {
       errors.push_back(c.locate("wcsph.hydrostatic_split",
                                 "is not available in the open channel, whose surface falls from the inflow to the "
                                 "outlet: turn it off"));
-    if (c.string("numerics.scheme") == "isph")
-      errors.push_back(c.locate("numerics.scheme",
-                                "isph does not handle the porous inflow and the imaginary wall yet (issue 5): use "
-                                "wcsph for the open channel"));
     if (c.real("inflow.transition_end") <= c.real("inflow.transition_start"))
       errors.push_back(c.locate("inflow.transition_end", "must lie beyond inflow.transition_start"));
     if (c.real("analysis.zone_end") <= c.real("analysis.zone_start") ||
@@ -147,14 +143,15 @@ namespace {
 // The porous inflow and the imaginary-wall outflow of an open channel.
 void add_open_boundaries(const config::CaseFile& c, const OpenChannelSpec& spec, const OpenChannelGeometry& g,
                          SimState& state) {
-  state.fixes.add(std::make_unique<PorousInflow>(
-      InflowSpec{g.x_in, g.column_spacing, spec.inflow_layers, g.inflow_velocity, c.real("inflow.ramp_time")}));
+  state.fixes.add(std::make_unique<PorousInflow>(InflowSpec{
+      g.x_in, g.column_spacing, spec.inflow_layers, g.inflow_velocity, c.real("inflow.ramp_time"), g.inflow_surface}));
   OutflowSpec out;
   out.x_out = g.x_out;
   out.z_b = spec.z_b;
   out.wall_height = c.real("outflow.wall_height") > 0.0 ? c.real("outflow.wall_height") : 0.95 * (spec.z_ws - spec.z_b);
   out.spacing = state.discretisation.l0;
   out.layers = static_cast<int>(c.integer("outflow.layers"));
+  out.pressure_force = c.string("numerics.scheme") == "wcsph";
   if (c.string("outflow.control") == "auto") {
     OutflowControl k;
     k.x_l = g.x_l;
@@ -186,8 +183,8 @@ Layout build_layout(const config::CaseFile& c, const FluidProperties& fluid, dou
     return poiseuille_layout({c.real("geometry.channel_height"), c.real("geometry.channel_length")}, walls, fluid);
   if (type == "open_channel") {
     const OpenChannelSpec spec = open_channel_spec(c, *bed);
-    return open_channel_layout(spec, open_channel_geometry(spec, l0), walls, static_cast<int>(c.integer("outflow.layers")),
-                               fluid, *medium);
+    return open_channel_layout(spec, open_channel_geometry(spec, l0), walls,
+                               static_cast<int>(c.integer("outflow.layers")), fluid, *medium);
   }
   if (type == "uniform_channel")
     return uniform_channel_layout({c.real("geometry.channel_length"), bed->z_b, c.real("flow.water_surface")}, walls,
@@ -298,6 +295,12 @@ CaseSetup set_up(const config::CaseFile& c) {
   s.output.case_text = c.text();
 
   if (open) {
+    if (c.string("numerics.scheme") == "isph")
+      s.warnings.push_back(
+          "the incompressible scheme's open boundaries (an inlet of velocity U_in and the imaginary wall's "
+          "hydrostatic pressure on the mesh) are new: so far the free surface over the porous inflow zone "
+          "blows up within the first second at l0 = 10 and 20 mm (issue 5); WCSPH is the scheme for the "
+          "open channel");
     add_open_boundaries(c, open_channel_spec(c, *bed), *open, *s.state);
     s.observers.push_back(open_channel_observer(*s.state, *open));
   }

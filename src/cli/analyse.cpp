@@ -26,8 +26,7 @@ int report(const AnalyseOptions& o) {
   fmt::print(stderr, "{}\n", describe(a));
   const fs::path script = fs::path(GRAVELSPH_SOURCE_DIR) / "scripts" / "report.py";
   const std::string command = fmt::format("/usr/bin/python3 '{}' '{}'", script.string(), o.run);
-  if (std::system(command.c_str()) != 0)
-    throw std::runtime_error(fmt::format("the report script failed: {}", command));
+  if (std::system(command.c_str()) != 0) throw std::runtime_error(fmt::format("the report script failed: {}", command));
   std::cout << (fs::path(o.run) / "report" / "report.md").string() << std::endl;
   return 0;
 }

@@ -135,16 +135,16 @@ gs::config::CaseFile resumed_case(const fs::path& dir, const std::vector<std::st
     key.erase(key.find_last_not_of(" \t") + 1);
     key.erase(0, key.find_first_not_of(" \t"));
     if (key != "numerics.end_time" && key != "output.checkpoint_interval")
-      throw std::invalid_argument(fmt::format(
-          "--resume: --set {} would change the run it continues; only numerics.end_time and "
-          "output.checkpoint_interval may be set",
-          key));
+      throw std::invalid_argument(
+          fmt::format("--resume: --set {} would change the run it continues; only numerics.end_time and "
+                      "output.checkpoint_interval may be set",
+                      key));
   }
   if (!fs::exists(checkpoint_of(dir)))
-    throw std::runtime_error(fmt::format(
-        "{} holds no checkpoint.h5: the run stopped before its first checkpoint, or ran with "
-        "output.checkpoint_interval = 0",
-        dir.string()));
+    throw std::runtime_error(
+        fmt::format("{} holds no checkpoint.h5: the run stopped before its first checkpoint, or ran with "
+                    "output.checkpoint_interval = 0",
+                    dir.string()));
   return gs::config::CaseFile::load(dir / "resolved.toml", gs::case_schema(), overrides);
 }
 
@@ -170,8 +170,9 @@ int run_writer(const RunArgs& a, const gs::config::CaseFile& c, gs::CaseSetup& s
 int run(const RunArgs& a) {
   if (a.case_args.file.empty() == a.resume.empty())
     throw std::invalid_argument("run: give a case file, or --resume RUN to continue a run");
-  const auto c = a.resume.empty() ? gs::config::CaseFile::load(a.case_args.file, gs::case_schema(), a.case_args.overrides)
-                                  : resumed_case(a.resume, a.case_args.overrides);
+  const auto c = a.resume.empty()
+                     ? gs::config::CaseFile::load(a.case_args.file, gs::case_schema(), a.case_args.overrides)
+                     : resumed_case(a.resume, a.case_args.overrides);
   auto s = gs::set_up(c);
   if (a.threads > 0) omp_set_num_threads(a.threads);
   try {
@@ -290,8 +291,7 @@ int main(int argc, char** argv) {
                       "override a case parameter: section.key=value (TOML value)");
   auto* out_opt =
       run_cmd->add_option("--out", run_args.out, "run folder (default runs/<case.name>, numbered if taken)");
-  run_cmd->add_option("--threads", run_args.threads, "OpenMP threads (default: all cores)")
-      ->check(CLI::PositiveNumber);
+  run_cmd->add_option("--threads", run_args.threads, "OpenMP threads (default: all cores)")->check(CLI::PositiveNumber);
   auto* overwrite_opt = run_cmd->add_flag("--overwrite", run_args.overwrite, "replace an existing run folder");
   run_cmd
       ->add_option("--resume", run_args.resume,

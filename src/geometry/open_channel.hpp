@@ -31,9 +31,9 @@ struct OpenChannelSpec {
 struct OpenChannelGeometry {
   double x_in = 0.0, x_1 = 0.0, x_2 = 0.0, x_out = 0.0;
   double x_l = 0.0, x_m = 0.0, x_r = 0.0;
-  double inflow_depth = 0.0;    // H_t_in, m
-  double inflow_surface = 0.0;  // z_b + H_t_in, m
-  double free_flow_depth = 0.0; // H_c, m
+  double inflow_depth = 0.0;     // H_t_in, m
+  double inflow_surface = 0.0;   // z_b + H_t_in, m
+  double free_flow_depth = 0.0;  // H_c, m
   // The dummies' lattice: `rows` rows at z_b + j row_spacing (j = 1..rows, so that the surface lies
   // half a row above the top one) and columns `column_spacing` apart, l0 / sqrt(phi_in) as near as
   // whole rows allow. The velocity makes the lattice carry q exactly:

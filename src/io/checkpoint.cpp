@@ -51,15 +51,15 @@ CheckpointWriter CheckpointWriter::section(std::string_view name) const {
 namespace {
 
 // One dataset of n values (a scalar dataspace when scalar), of the given file and memory types.
-void write_dataset(const CheckpointFile& f, const std::string& name, hid_t file_type, hid_t mem_type,
-                   const void* data, std::size_t n, bool scalar) {
+void write_dataset(const CheckpointFile& f, const std::string& name, hid_t file_type, hid_t mem_type, const void* data,
+                   std::size_t n, bool scalar) {
   const std::string what = fmt::format("writing checkpoint entry '{}'", name);
   const hsize_t dims[1] = {n};
   const h5::Id space =
       h5::own(scalar ? H5Screate(H5S_SCALAR) : H5Screate_simple(1, dims, nullptr), H5Sclose, f.path, what);
-  const h5::Id dataset = h5::own(H5Dcreate2(f.id.get(), name.c_str(), file_type, space.get(), f.link_properties.get(),
-                                            H5P_DEFAULT, H5P_DEFAULT),
-                                 H5Dclose, f.path, what);
+  const h5::Id dataset = h5::own(
+      H5Dcreate2(f.id.get(), name.c_str(), file_type, space.get(), f.link_properties.get(), H5P_DEFAULT, H5P_DEFAULT),
+      H5Dclose, f.path, what);
   if (n > 0) h5::check(H5Dwrite(dataset.get(), mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), f.path, what);
 }
 
@@ -107,7 +107,8 @@ void write_checkpoint(const std::filesystem::path& file, const std::function<voi
   std::error_code error;
   std::filesystem::rename(temporary, file, error);
   if (error) {
-    std::filesystem::remove(temporary, error);
+    std::error_code ignored;
+    std::filesystem::remove(temporary, ignored);
     throw std::runtime_error(fmt::format("{}: replacing the checkpoint failed: {}", file.string(), error.message()));
   }
   sync_to_disk(file.parent_path().empty() ? std::filesystem::path(".") : file.parent_path());
@@ -123,8 +124,8 @@ CheckpointReader::CheckpointReader(const std::filesystem::path& file) {
   h5::Id id = h5::own(H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose, file, "opening the checkpoint");
   file_ = std::make_shared<CheckpointFile>(file, std::move(id), h5::Id(H5I_INVALID_HID, H5Pclose));
   if (const std::uint64_t v = count("format"); v != format_version)
-    throw std::runtime_error(fmt::format("{}: checkpoint format {} is not this program's ({})", file.string(), v,
-                                         format_version));
+    throw std::runtime_error(
+        fmt::format("{}: checkpoint format {} is not this program's ({})", file.string(), v, format_version));
 }
 
 CheckpointReader CheckpointReader::section(std::string_view name) const {

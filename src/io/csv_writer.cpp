@@ -51,8 +51,8 @@ CsvWriter CsvWriter::continued(const std::filesystem::path& file, const std::vec
   }
   if (in_header) throw std::runtime_error(fmt::format("{}: no header line", file.string()));
   if (found < rows)
-    throw std::runtime_error(
-        fmt::format("{}: {} rows, fewer than the {} of the checkpoint the run resumes from", file.string(), found, rows));
+    throw std::runtime_error(fmt::format("{}: {} rows, fewer than the {} of the checkpoint the run resumes from",
+                                         file.string(), found, rows));
   in.close();
   // Rewrite the kept part through a temporary file, so that a failure here loses nothing.
   std::filesystem::path temporary = file;

@@ -110,8 +110,8 @@ void NeighbourList::save(io::CheckpointWriter& w) const {
   w.real("moved", moved_);
   w.real("last_step", last_step_);
   // The cells as laid out over the particles before the build dropped the removed ones.
-  w.reals("cells", std::vector<double>{x0_, z0_, cell_x_, cell_z_, static_cast<double>(ncol_),
-                                       static_cast<double>(nrow_)});
+  w.reals("cells",
+          std::vector<double>{x0_, z0_, cell_x_, cell_z_, static_cast<double>(ncol_), static_cast<double>(nrow_)});
   w.reals("x", x_built_);
   w.reals("z", z_built_);
   w.reals("scale", scale_);
@@ -150,8 +150,8 @@ void NeighbourList::load(const io::CheckpointReader& r, ParticleSet& ps, const D
   std::swap(ps.x, x_built_);
   std::swap(ps.z, z_built_);
   if (!in_order)
-    throw std::runtime_error(fmt::format("{}: the particles are not in the order of the checkpoint's neighbour list",
-                                         r.path().string()));
+    throw std::runtime_error(
+        fmt::format("{}: the particles are not in the order of the checkpoint's neighbour list", r.path().string()));
   build_blocks();
 }
 

@@ -10,10 +10,15 @@ namespace gs {
 
 namespace {
 
-const std::vector<std::string> diagnostics_columns{
-    "time [s]",          "dt [s]",          "step",
-    "kinetic_energy [J/m]", "potential_energy [J/m]", "fluid_mass [kg/m]",
-    "fluid_particles",   "max_density_variation [-]", "mean_neighbours"};
+const std::vector<std::string> diagnostics_columns{"time [s]",
+                                                   "dt [s]",
+                                                   "step",
+                                                   "kinetic_energy [J/m]",
+                                                   "potential_energy [J/m]",
+                                                   "fluid_mass [kg/m]",
+                                                   "fluid_particles",
+                                                   "max_density_variation [-]",
+                                                   "mean_neighbours"};
 
 }  // namespace
 
@@ -73,10 +78,8 @@ void RunOutputs::snapshot(const SimState& state, PressureScheme& scheme) {
   snap.step = state.step;
   snap.x = ps.x;
   snap.z = ps.z;
-  snap.scalars = {{"density", "kg/m^3", ps.rho},
-                  {"pressure", "Pa", ps.p},
-                  {"mass", "kg/m", ps.m},
-                  {"porosity", "-", ps.phi}};
+  snap.scalars = {
+      {"density", "kg/m^3", ps.rho}, {"pressure", "Pa", ps.p}, {"mass", "kg/m", ps.m}, {"porosity", "-", ps.phi}};
   scheme.snapshot_fields(state, snap.scalars);
   snap.vectors = {{"velocity", "m/s", ps.u, ps.w}};
   snap.ints = {{"kind", kind_}};

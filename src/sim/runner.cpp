@@ -104,8 +104,7 @@ RunSummary Runner::run(double end_time, bool progress_on_terminal) {
     loop.load(r.section("runner"), scheme_.times());
     log_.line(fmt::format("resumed from t = {:.9g} s (step {})", state_.time, state_.step));
   }
-  RunOutputs out(plan_, observers_,
-                 resume_from_.empty() ? std::nullopt : std::optional<OutputCounts>(loop.outputs));
+  RunOutputs out(plan_, observers_, resume_from_.empty() ? std::nullopt : std::optional<OutputCounts>(loop.outputs));
   auto record = [&] {
     loop.recorded_at = state_.time;
     out.record(state_, loop.last_dt);
@@ -127,7 +126,9 @@ RunSummary Runner::run(double end_time, bool progress_on_terminal) {
       std::chrono::duration<double>(checkpoints ? plan_.checkpoint_interval : 0.0));
   auto next_checkpoint = t0 + checkpoint_every;
   const double wall_before = loop.wall_seconds;
-  std::optional<double> checkpoint_time;  // of the last checkpoint written
+  // The step and time of the last checkpoint in the run folder, the one resumed from to begin with.
+  std::optional<std::pair<std::uint64_t, double>> checkpointed;
+  if (!resume_from_.empty()) checkpointed.emplace(state_.step, state_.time);
   auto checkpoint = [&] {
     if (!checkpoints) return;
     loop.outputs = out.counts();
@@ -138,7 +139,7 @@ RunSummary Runner::run(double end_time, bool progress_on_terminal) {
       scheme_.save(scheme);
       loop.save(runner, scheme_.times());
     });
-    checkpoint_time = state_.time;
+    checkpointed.emplace(state_.step, state_.time);
   };
   // Stops the run as diverged. The bad state goes to the last snapshot but not to a checkpoint, which
   // keeps the last good state.
@@ -146,10 +147,12 @@ RunSummary Runner::run(double end_time, bool progress_on_terminal) {
     snapshot();
     progress.finish();
     std::string kept;
-    if (checkpoint_time)
-      kept = fmt::format("; checkpoint.h5 keeps the last good state, t = {:.6g} s", *checkpoint_time);
+    if (checkpointed)
+      kept = fmt::format("; checkpoint.h5 keeps the last good state (step {}, t = {:.6g} s)", checkpointed->first,
+                         checkpointed->second);
     return std::runtime_error(fmt::format(
-        "the solution diverged at step {}, t = {:.6g} s: {}; the state was written as the last snapshot{}",
+        "the solution diverged at step {}, t = {:.6g} s: {}; the bad state was written as the last snapshot for "
+        "diagnosis{}",
         state_.step, state_.time, why, kept));
   };
   // A time step this far below the first one means particles collapsed onto each other: the run can

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace gs {
 
@@ -47,18 +48,26 @@ std::string non_finite(const ParticleSet& ps, std::size_t i) {
 
 }  // namespace
 
-StabilityGuard::StabilityGuard(const SimState& set_up, StabilityLimits limits)
-    : limits_(limits), bound_x_(!set_up.domain.periodic_x), bound_z_(!set_up.domain.periodic_z) {
+StabilityGuard::StabilityGuard(const SimState& set_up, StabilityLimits limits) : limits_(limits) {
   const auto& ps = set_up.particles;
   if (ps.size() == 0) return;
   const auto [x_min, x_max] = std::minmax_element(ps.x.begin(), ps.x.end());
   const auto [z_min, z_max] = std::minmax_element(ps.z.begin(), ps.z.end());
   const double h = set_up.discretisation.h;
-  const double mx = 0.1 * (*x_max - *x_min) + 10.0 * h, mz = 0.1 * (*z_max - *z_min) + 10.0 * h;
-  x_lo_ = *x_min - mx;
-  x_hi_ = *x_max + mx;
-  z_lo_ = *z_min - mz;
-  z_hi_ = *z_max + mz;
+  const double width = *x_max - *x_min, height = *z_max - *z_min;
+  x_lo_ = *x_min - 0.1 * width - 10.0 * h;
+  x_hi_ = *x_max + 0.1 * width + 10.0 * h;
+  z_lo_ = *z_min - 0.1 * height - 10.0 * h;
+  z_hi_ = *z_max + std::max(width, height) + 10.0 * h;
+  constexpr double unbounded = std::numeric_limits<double>::infinity();
+  if (set_up.domain.periodic_x) {
+    x_lo_ = -unbounded;
+    x_hi_ = unbounded;
+  }
+  if (set_up.domain.periodic_z) {
+    z_lo_ = -unbounded;
+    z_hi_ = unbounded;
+  }
 }
 
 std::optional<std::string> StabilityGuard::check(const SimState& state, const StepInfo& info) const {
@@ -76,21 +85,22 @@ std::optional<std::string> StabilityGuard::check(const SimState& state, const St
       continue;
     }
     if (ps.kind[i] != Kind::Fluid) continue;
-    if ((bound_x_ && (ps.x[i] < x_lo_ || ps.x[i] > x_hi_)) || (bound_z_ && (ps.z[i] < z_lo_ || ps.z[i] > z_hi_)))
+    if (ps.x[i] < x_lo_ || ps.x[i] > x_hi_ || ps.z[i] < z_lo_ || ps.z[i] > z_hi_)
       first_outside = std::min(first_outside, i);
     if (density && std::abs(ps.rho[i] / rho0 - 1.0) > limit) first_dense = std::min(first_dense, i);
   }
   if (first_non_finite < n) return non_finite(ps, first_non_finite);
   if (first_outside < n) {
     std::string box;
-    if (bound_x_) box = fmt::format("x in [{:.6g}, {:.6g}] m", x_lo_, x_hi_);
-    if (bound_z_) box += fmt::format("{}z in [{:.6g}, {:.6g}] m", box.empty() ? "" : ", ", z_lo_, z_hi_);
-    return fmt::format("{} has left the domain ({}: the set-up's particles enlarged by 10 % and 10 h)",
+    if (std::isfinite(x_lo_)) box = fmt::format("x in [{:.6g}, {:.6g}] m", x_lo_, x_hi_);
+    if (std::isfinite(z_lo_)) box += fmt::format("{}z in [{:.6g}, {:.6g}] m", box.empty() ? "" : ", ", z_lo_, z_hi_);
+    return fmt::format("{} has left the domain ({}: the box of the set-up's particles, enlarged)",
                        particle(ps, first_outside), box);
   }
   if (first_dense < n)
-    return fmt::format("{} has a density variation |rho/rho0 - 1| = {:.3g}, above numerics.max_density_variation = {:g}",
-                       particle(ps, first_dense), std::abs(ps.rho[first_dense] / rho0 - 1.0), limit);
+    return fmt::format(
+        "{} has a density variation |rho/rho0 - 1| = {:.3g}, above numerics.max_density_variation = {:g}",
+        particle(ps, first_dense), std::abs(ps.rho[first_dense] / rho0 - 1.0), limit);
   return std::nullopt;
 }
 

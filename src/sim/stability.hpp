@@ -17,8 +17,10 @@ struct StabilityLimits {
 
 class StabilityGuard {
  public:
-  // Fluid must stay in the box of the set-up's particles enlarged on each side by 10 % of its size
-  // plus 10 h, except along a periodic direction (the wrap keeps particles in).
+  // Fluid must stay in the box of the set-up's particles enlarged by 10 % of its size plus 10 h at the
+  // sides and below, and by its largest extent plus 10 h above, where the jets of an open tank (a dam
+  // break's run-up on a wall) rise well over the walls; not along a periodic direction, where the
+  // wrap keeps particles in.
   StabilityGuard(const SimState& set_up, StabilityLimits limits);
   // Empty while the state is sound; otherwise what is wrong, e.g. "fluid particle 12 at (x, z) =
   // (0.1, 0.2) m has a non-finite velocity (u, w) = (nan, 0) m/s". A non-finite value of any particle
@@ -27,8 +29,7 @@ class StabilityGuard {
 
  private:
   StabilityLimits limits_;
-  bool bound_x_, bound_z_;
-  double x_lo_ = 0.0, x_hi_ = 0.0, z_lo_ = 0.0, z_hi_ = 0.0;
+  double x_lo_ = 0.0, x_hi_ = 0.0, z_lo_ = 0.0, z_hi_ = 0.0;  // infinite along a periodic direction
 };
 
 }  // namespace gs

@@ -38,14 +38,14 @@ void load_particles(const io::CheckpointReader& r, ParticleSet& ps) {
   for (const auto& [name, values] : real_arrays(ps)) {
     *values = r.reals(name);
     if (values->size() != kind.size())
-      throw std::runtime_error(fmt::format("{}: particle array '{}' has {} values for {} particles",
-                                           r.path().string(), name, values->size(), kind.size()));
+      throw std::runtime_error(fmt::format("{}: particle array '{}' has {} values for {} particles", r.path().string(),
+                                           name, values->size(), kind.size()));
   }
   ps.kind.resize(kind.size());
   for (std::size_t i = 0; i < kind.size(); ++i) {
     if (kind[i] > static_cast<std::uint8_t>(Kind::Inflow))
-      throw std::runtime_error(fmt::format("{}: particle {} is of kind {}, not one a checkpoint holds",
-                                           r.path().string(), i, kind[i]));
+      throw std::runtime_error(
+          fmt::format("{}: particle {} is of kind {}, not one a checkpoint holds", r.path().string(), i, kind[i]));
     ps.kind[i] = static_cast<Kind>(kind[i]);
   }
 }
