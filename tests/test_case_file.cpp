@@ -370,5 +370,62 @@ TEST(Schema, VerifyRejectsDefaultOutOfRange) {
   EXPECT_THROW(s.verify(), std::logic_error);
 }
 
+// `include = "FILE"`: the included values come first, the including file's replace them, errors in the
+// included file name that file, and an include that comes back to itself is refused.
+struct IncludeFiles {
+  std::filesystem::path dir = std::filesystem::temp_directory_path() / "gravelsph_include_test";
+  IncludeFiles() { std::filesystem::create_directories(dir / "beds"); }
+  ~IncludeFiles() { std::filesystem::remove_all(dir); }
+  std::filesystem::path write(const std::string& name, const std::string& text) const {
+    std::ofstream(dir / name) << text;
+    return dir / name;
+  }
+};
+
+TEST(CaseFile, IncludedValuesAreReplacedByTheIncludingFile) {
+  IncludeFiles f;
+  f.write("beds/base.toml", "[geometry]\ntype = \"dam_break\"\ncolumn_height = 0.5\n[numerics]\ncfl = 0.3\n");
+  const auto path = f.write("case.toml", "include = \"beds/base.toml\"\n[numerics]\ncfl = 0.1\n");
+  const CaseFile c = CaseFile::load(path, test_schema());
+  EXPECT_EQ(c.real("geometry.column_height"), 0.5);
+  EXPECT_EQ(c.real("numerics.cfl"), 0.1);
+  EXPECT_NE(c.text().find("# ---- included from"), std::string::npos) << "the stored text shows the include";
+}
+
+TEST(CaseFile, ErrorInAnIncludedFileNamesThatFileAndLine) {
+  IncludeFiles f;
+  f.write("beds/base.toml", "[geometry]\ntype = \"dam_break\"\ncolumn_height = -1\n");
+  const auto path = f.write("case.toml", "include = \"beds/base.toml\"\n");
+  try {
+    CaseFile::load(path, test_schema());
+    FAIL() << "a negative height was accepted";
+  } catch (const CaseError& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("base.toml:3:"), std::string::npos) << msg;
+  }
+}
+
+TEST(CaseFile, IncludeCycleAndMissingIncludeAreErrors) {
+  IncludeFiles f;
+  f.write("a.toml", "include = \"b.toml\"\n[geometry]\ntype = \"dam_break\"\ncolumn_height = 0.5\n");
+  f.write("b.toml", "include = \"a.toml\"\n");
+  try {
+    CaseFile::load(f.dir / "a.toml", test_schema());
+    FAIL() << "a cycle was accepted";
+  } catch (const CaseError& e) {
+    EXPECT_NE(std::string(e.what()).find("includes itself"), std::string::npos) << e.what();
+  }
+  const auto path =
+      f.write("c.toml", "include = \"missing.toml\"\n[geometry]\ntype = \"dam_break\"\ncolumn_height = 1\n");
+  try {
+    CaseFile::load(path, test_schema());
+    FAIL() << "a missing include was accepted";
+  } catch (const CaseError& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("c.toml:1:"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("cannot read"), std::string::npos) << msg;
+  }
+}
+
 }  // namespace
 }  // namespace gs::config

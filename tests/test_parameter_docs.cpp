@@ -2,10 +2,12 @@
 // schema generates (regenerate with `build/gravelsph params > docs/parameters.md`).
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
 #include "case/case_schema.hpp"
+#include "case/setup.hpp"
 #include "config/case_file.hpp"
 
 TEST(ParameterDocs, MatchTheSchema) {
@@ -16,13 +18,15 @@ TEST(ParameterDocs, MatchTheSchema) {
   EXPECT_EQ(ss.str(), gs::parameter_reference()) << "regenerate: build/gravelsph params > docs/parameters.md";
 }
 
-// Every shipped case file is valid.
+// Every shipped case file (cases/*.toml; cases/beds/ holds the parts they include) is valid and sets up.
 TEST(CaseFiles, ShippedCasesAreValid) {
-  for (const char* name :
-       {"dam_break.toml", "still_water.toml", "poiseuille.toml", "porous_box.toml", "b1_q90_uniform.toml"}) {
-    EXPECT_NO_THROW(gs::config::CaseFile::load(std::string(GRAVELSPH_SOURCE_DIR) + "/cases/" + name, gs::case_schema()))
-        << name;
+  int cases = 0;
+  for (const auto& e : std::filesystem::directory_iterator(std::string(GRAVELSPH_SOURCE_DIR) + "/cases")) {
+    if (e.path().extension() != ".toml") continue;
+    ++cases;
+    EXPECT_NO_THROW(gs::set_up(gs::config::CaseFile::load(e.path(), gs::case_schema()))) << e.path();
   }
+  EXPECT_GE(cases, 15) << "the eight cases of the paper and the verification cases";
 }
 
 // A bad value in a real case file names the file, the line and what is allowed.
