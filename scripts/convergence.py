@@ -85,10 +85,12 @@ def errors(folder):
 
 
 def rate(l0, er):
+    """Least-squares slope of log Er against log l0 (NaN with fewer than two usable points)."""
+    l0, er = np.asarray(l0, dtype=float), np.asarray(er, dtype=float)
     ok = np.isfinite(er) & (er > 0)
     if ok.sum() < 2:
         return np.nan
-    return float(np.polyfit(np.log(np.asarray(l0)[ok]), np.log(np.asarray(er)[ok]), 1)[0])
+    return float(np.polyfit(np.log(l0[ok]), np.log(er[ok]), 1)[0])
 
 
 def main():
