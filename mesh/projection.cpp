@@ -59,8 +59,9 @@ void Projection::apply_open_regions() {
         const std::size_t c = grid_.cell(i, k);
         if (type_[c] == CellType::Solid) continue;
         const double zc = grid_.z0 + (k + 0.5) * grid_.dx;
-        type_[c] = zc >= r.surface ? CellType::Air : (r.velocity ? CellType::Inlet : CellType::Open);
-        p_open_[c] = r.rho_g * std::max(0.0, r.surface - zc);
+        if (zc >= r.surface) continue;  // above it, fluid and air as the particles fill the cells
+        type_[c] = r.velocity ? CellType::Inlet : CellType::Open;
+        p_open_[c] = r.rho_g * (r.surface - zc);
       }
     }
   for (const OpenRegion& r : open_regions_)

@@ -1,7 +1,8 @@
-// The open channel of case B1-Q90 (cases/b1_q90.toml at l0 = 20 mm, 15 s) with the porous inflow and
-// the imaginary-wall outflow: it reaches a steady state, the discharge through the measuring section
-// X_m is the inflow's q = Q / B_w within 5 %, and the fluid mass held equals the mass at the start plus
-// what came in less what went out, to round-off, at every diagnostics time (issue 4's CI run).
+// The open channel of case B1-Q90 (cases/b1_q90.toml at l0 = 20 mm, 25 s, analysed over 20-25 s) with the porous inflow
+// and the imaginary-wall outflow: it reaches a steady state, the discharge through the measuring section X_m is the
+// inflow's q = Q / B_w within 5 %, and the fluid mass held equals the mass at the start plus what came in less what
+// went out, to round-off, at every diagnostics time (issue 4's CI run). The same with the incompressible scheme, whose
+// pressure noise must be at most a fifth of WCSPH's (issue 5, item 5, at this coarse resolution).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -23,41 +24,48 @@ struct OpenChannelRun {
   double last_in = 0.0, last_out = 0.0, last_back = 0.0;
 };
 
+OpenChannelRun run_channel(const std::string& scheme) {
+  OpenChannelRun out;
+  out.dir = fs::temp_directory_path() / ("gravelsph_verification_open_channel_" + scheme);  // replaced next time
+  fs::remove_all(out.dir);
+  fs::create_directories(out.dir);
+  const std::vector<std::string> overrides{"numerics.particle_spacing=0.02",  "numerics.end_time=25",
+                                           "analysis.window_start=20",        "analysis.window_end=25",
+                                           "output.diagnostics_interval=0.1", "numerics.scheme=\"" + scheme + "\""};
+  const auto c = gs::config::CaseFile::load(gs::testing::case_path("b1_q90.toml"), gs::case_schema(), overrides);
+  std::ofstream(out.dir / "resolved.toml") << c.resolved_toml();
+  auto s = gs::set_up(c);
+  gs::io::Log log;
+  log.silence();
+  gs::OutputPlan plan = s.output;
+  plan.dir = out.dir;
+  gs::Runner runner(*s.state, *s.scheme, plan, log);
+  for (auto& o : s.observers) runner.add_observer(std::move(o));
+  runner.run(s.end_time, false);
+  out.analysis = gs::analyse_open_channel(out.dir, {});
+  // The bookkeeping of every row of open_channel.csv.
+  std::ifstream csv(out.dir / "open_channel.csv");
+  std::string line;
+  std::getline(csv, line);
+  while (std::getline(csv, line)) {
+    std::vector<double> v;
+    std::stringstream ss(line);
+    for (std::string cell; std::getline(ss, cell, ',');) v.push_back(std::stod(cell));
+    out.worst_balance = std::max(out.worst_balance, std::abs(v[7]) / v[6]);
+    out.last_in = v[2];
+    out.last_out = v[4];
+    out.last_back = v[5];
+  }
+  return out;
+}
+
 const OpenChannelRun& channel() {
-  static const OpenChannelRun r = [] {
-    OpenChannelRun out;
-    out.dir = fs::temp_directory_path() / "gravelsph_verification_open_channel";  // replaced by the next run
-    fs::remove_all(out.dir);
-    fs::create_directories(out.dir);
-    const std::vector<std::string> overrides{"numerics.particle_spacing=0.02", "numerics.end_time=15",
-                                             "analysis.window_start=10", "analysis.window_end=15",
-                                             "output.diagnostics_interval=0.1"};
-    const auto c = gs::config::CaseFile::load(gs::testing::case_path("b1_q90.toml"), gs::case_schema(), overrides);
-    std::ofstream(out.dir / "resolved.toml") << c.resolved_toml();
-    auto s = gs::set_up(c);
-    gs::io::Log log;
-    log.silence();
-    gs::OutputPlan plan = s.output;
-    plan.dir = out.dir;
-    gs::Runner runner(*s.state, *s.scheme, plan, log);
-    for (auto& o : s.observers) runner.add_observer(std::move(o));
-    runner.run(s.end_time, false);
-    out.analysis = gs::analyse_open_channel(out.dir, {});
-    // The bookkeeping of every row of open_channel.csv.
-    std::ifstream csv(out.dir / "open_channel.csv");
-    std::string line;
-    std::getline(csv, line);
-    while (std::getline(csv, line)) {
-      std::vector<double> v;
-      std::stringstream ss(line);
-      for (std::string cell; std::getline(ss, cell, ',');) v.push_back(std::stod(cell));
-      out.worst_balance = std::max(out.worst_balance, std::abs(v[7]) / v[6]);
-      out.last_in = v[2];
-      out.last_out = v[4];
-      out.last_back = v[5];
-    }
-    return out;
-  }();
+  static const OpenChannelRun r = run_channel("wcsph");
+  return r;
+}
+
+const OpenChannelRun& isph_channel() {
+  static const OpenChannelRun r = run_channel("isph");
   return r;
 }
 
@@ -92,6 +100,38 @@ TEST(VerificationOpenChannel, AnalysisWritesItsFiles) {
   for (const char* f : {"summary.toml", "profiles.csv", "series.csv"})
     EXPECT_TRUE(fs::exists(r.dir / "analysis" / f)) << f;
   EXPECT_TRUE(r.analysis.log_law_ok) << r.analysis.fit_message;
+}
+
+}  // namespace
+
+namespace {
+
+TEST(VerificationIsphOpenChannel, ReachesASteadyUniformState) {
+  const auto& a = isph_channel().analysis;
+  std::printf("steady from t = %.3g s; last changes: depth %.3g %%, velocity %.3g %%; uniformity %.3g %%\n",
+              a.steady_from, 100 * a.depth_change, 100 * a.velocity_change, 100 * a.uniformity);
+  EXPECT_TRUE(a.steady);
+  EXPECT_LT(a.uniformity, 0.02);
+}
+
+TEST(VerificationIsphOpenChannel, DischargeAndMassBalance) {
+  const auto& r = isph_channel();
+  std::printf("q at X_m = %.5f m^2/s (%+.2f %%); depth %.4f m, H_ow %.4f m; largest |balance| / mass %.3g\n",
+              r.analysis.discharge_x_m, 100 * r.analysis.discharge_error, r.analysis.depth, r.analysis.wall_height,
+              r.worst_balance);
+  EXPECT_LT(std::abs(r.analysis.discharge_error), 0.05);
+  EXPECT_LT(r.worst_balance, 1e-12);
+}
+
+TEST(VerificationIsphOpenChannel, PressureNoiseIsAtMostAFifthOfWcsphs) {
+  const auto& i = isph_channel().analysis;
+  const auto& w = channel().analysis;
+  std::printf(
+      "pressure noise: ISPH %.3g %%, WCSPH %.3g %% of rho g (z_ws - z_b); velocity scatter: ISPH %.3g, "
+      "WCSPH %.3g u*\n",
+      100 * i.pressure_noise, 100 * w.pressure_noise, i.velocity_scatter, w.velocity_scatter);
+  EXPECT_LT(i.pressure_noise, 0.2 * w.pressure_noise);
+  EXPECT_LT(i.velocity_scatter, w.velocity_scatter);
 }
 
 }  // namespace

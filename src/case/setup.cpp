@@ -295,12 +295,10 @@ CaseSetup set_up(const config::CaseFile& c) {
   s.output.case_text = c.text();
 
   if (open) {
-    if (c.string("numerics.scheme") == "isph")
+    if (c.string("numerics.scheme") == "isph" && c.real("isph.mesh_headroom") < 0.05)
       s.warnings.push_back(
-          "the incompressible scheme's open boundaries (an inlet of velocity U_in and the imaginary wall's "
-          "hydrostatic pressure on the mesh) are new: so far the free surface over the porous inflow zone "
-          "blows up within the first second at l0 = 10 and 20 mm (issue 5); WCSPH is the scheme for the "
-          "open channel");
+          "isph.mesh_headroom is under 0.05 m: the surface rises over the inflow zone, and where it reaches the "
+          "top of the mesh the projection goes unstable (the bed files set 0.1 m)");
     add_open_boundaries(c, open_channel_spec(c, *bed), *open, *s.state);
     s.observers.push_back(open_channel_observer(*s.state, *open));
   }
