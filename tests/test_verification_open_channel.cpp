@@ -106,7 +106,7 @@ TEST(VerificationOpenChannel, AnalysisWritesItsFiles) {
 
 namespace {
 
-TEST(VerificationIsphOpenChannel, ReachesASteadyUniformState) {
+TEST(VerificationOpenChannel, IsphReachesASteadyUniformState) {
   const auto& a = isph_channel().analysis;
   std::printf("steady from t = %.3g s; last changes: depth %.3g %%, velocity %.3g %%; uniformity %.3g %%\n",
               a.steady_from, 100 * a.depth_change, 100 * a.velocity_change, 100 * a.uniformity);
@@ -114,7 +114,7 @@ TEST(VerificationIsphOpenChannel, ReachesASteadyUniformState) {
   EXPECT_LT(a.uniformity, 0.02);
 }
 
-TEST(VerificationIsphOpenChannel, DischargeAndMassBalance) {
+TEST(VerificationOpenChannel, IsphDischargeAndMassBalance) {
   const auto& r = isph_channel();
   std::printf("q at X_m = %.5f m^2/s (%+.2f %%); depth %.4f m, H_ow %.4f m; largest |balance| / mass %.3g\n",
               r.analysis.discharge_x_m, 100 * r.analysis.discharge_error, r.analysis.depth, r.analysis.wall_height,
@@ -123,7 +123,7 @@ TEST(VerificationIsphOpenChannel, DischargeAndMassBalance) {
   EXPECT_LT(r.worst_balance, 1e-12);
 }
 
-TEST(VerificationIsphOpenChannel, PressureNoiseIsAtMostAFifthOfWcsphs) {
+TEST(VerificationOpenChannel, IsphPressureNoiseIsAtMostAFifthOfWcsphs) {
   const auto& i = isph_channel().analysis;
   const auto& w = channel().analysis;
   std::printf(
