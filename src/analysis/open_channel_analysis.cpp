@@ -401,17 +401,23 @@ OpenChannelAnalysis analyse_open_channel(const fs::path& run, const OpenChannelA
   a.pressure_noise = np ? std::sqrt(p2 / np) / (rho_gz * a.depth) : nan;
   a.velocity_scatter = nu ? std::sqrt(u2 / nu) / a.u_star : nan;
 
-  // The wall height at the end of the window (open_channel.csv's last row up to it).
+  // The wall height at the end of the window: open_channel.csv's last row up to it, its column found by
+  // name.
   std::ifstream series(run / "open_channel.csv");
-  std::string line, header;
-  std::getline(series, header);
   a.wall_height = nan;
-  while (std::getline(series, line)) {
+  std::size_t column = 0;
+  for (std::string line; std::getline(series, line);) {
     if (line.empty() || line[0] == '#') continue;
-    std::vector<double> v;
+    std::vector<std::string> cells;
     std::stringstream ss(line);
-    for (std::string cell; std::getline(ss, cell, ',');) v.push_back(std::stod(cell));
-    if (v.size() > 8 && v[0] <= a.window_end + 1e-9) a.wall_height = v[8];
+    for (std::string cell; std::getline(ss, cell, ',');) cells.push_back(cell);
+    if (column == 0) {  // the header
+      const auto it = std::find(cells.begin(), cells.end(), "wall_height [m]");
+      if (it == cells.end()) break;
+      column = static_cast<std::size_t>(it - cells.begin());
+      continue;
+    }
+    if (cells.size() > column && std::stod(cells[0]) <= a.window_end + 1e-9) a.wall_height = std::stod(cells[column]);
   }
   return a;
 }
