@@ -25,6 +25,7 @@ struct StudyOptions {
   std::string out;                     // study folder; empty: runs/<study.name>
   int jobs = 0;                        // runs at once; 0: the cores over the study's threads per run
   std::vector<std::string> overrides;  // --set for every variant, after the study's own
+  std::vector<std::string> only;       // run only the variants whose names contain one of these; empty: all
 };
 
 // `gravelsph study STUDY.toml`: runs every variant not finished yet (resuming the interrupted ones),

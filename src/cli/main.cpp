@@ -341,6 +341,8 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   study_cmd->add_option("--set", study_options.overrides,
                         "override a case parameter of every variant: section.key=value (TOML value)");
+  study_cmd->add_option("--only", study_options.only,
+                        "run only the variants whose names contain one of these texts (the table lists all)");
   CLI11_PARSE(app, argc, argv);
 
   try {

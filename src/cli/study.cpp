@@ -1,6 +1,7 @@
 // `gravelsph study STUDY.toml`: every variant of a study as its own `gravelsph run`, several at once,
 // then `gravelsph analyse` where an analysis applies, the comparison table and the report.
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <atomic>
@@ -121,6 +122,14 @@ int study(const StudyOptions& o) {
   const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   const int jobs = o.jobs > 0 ? o.jobs : std::max(1, cores / s.threads);
 
+  const auto selected = [&](const study::Variant& v) {
+    return o.only.empty() || std::any_of(o.only.begin(), o.only.end(), [&](const std::string& text) {
+             return v.name.find(text) != std::string::npos;
+           });
+  };
+  if (std::none_of(s.variants.begin(), s.variants.end(), selected))
+    throw std::runtime_error(
+        fmt::format("--only: no variant of {} has a name containing {}", o.file, fmt::join(o.only, " or ")));
   std::map<std::string, VariantState> state;
   std::vector<study::Job> to_run;
   for (const auto& v : s.variants) {
@@ -129,12 +138,15 @@ int study(const StudyOptions& o) {
     auto& st = state[v.name];
     st.before = study::run_status(folder);
     st.status = study::to_string(st.before);
+    if (!selected(v)) continue;
     if (auto job = run_job(v, s, st.before, dir)) to_run.push_back(std::move(*job));
   }
   say(s.name, fmt::format("{} variants, {} to run, {} at once with {} thread{} each, in {}", s.variants.size(),
                           to_run.size(), jobs, s.threads, s.threads == 1 ? "" : "s", dir.string()));
   for (const auto& v : s.variants)
-    if (!std::any_of(to_run.begin(), to_run.end(), [&](const study::Job& j) { return j.name == v.name; }))
+    if (!selected(v))
+      say(s.name, fmt::format("{}: {}, not selected by --only", v.name, state[v.name].status));
+    else if (!std::any_of(to_run.begin(), to_run.end(), [&](const study::Job& j) { return j.name == v.name; }))
       say(s.name, fmt::format("{}: {} already (delete {} to run it again)", v.name, state[v.name].status,
                               (dir / v.name).string()));
 
