@@ -2,7 +2,7 @@
 # `gravelsph study` on a tiny study (two variants of the standing wave, a few steps each): the table
 # has both rows with the expected columns, the report exists, a second invocation runs nothing and
 # one with other parameters refuses the earlier runs' folders.
-# A failing variant is marked failed and does not stop the other. A study interrupted with SIGINT
+# A failing variant is marked failed and does not stop the other; --only selects variants by name. A study interrupted with SIGINT
 # while its run writes checkpoints resumes that run.
 #   tests/study_runs_variants.sh GRAVELSPH SOURCE_DIR
 set -euo pipefail
@@ -77,6 +77,18 @@ grep -q "FAILED unstable" "$work/broken.err" || fail "no progress line for the f
 grep -q "^unstable,failed," "$work/broken/table.csv" || fail "the failed variant is not marked: $(cat "$work/broken/table.csv")"
 grep -q "^isph,finished," "$work/broken/table.csv" || fail "the other variant did not run: $(cat "$work/broken/table.csv")"
 echo "failed variant marked failed, the other finished"
+
+# --only runs the variants whose names contain the text; the table still lists the others.
+"$gravelsph" study "$work/tiny.toml" --out "$work/only" --only is > /dev/null 2> "$work/only.err" ||
+  { cat "$work/only.err"; fail "the study with --only failed"; }
+grep -q "^isph,finished," "$work/only/table.csv" || fail "--only is: isph did not run: $(cat "$work/only/table.csv")"
+grep -q "^wcsph,new," "$work/only/table.csv" || fail "--only is: wcsph should be listed, not run: $(cat "$work/only/table.csv")"
+[ ! -d "$work/only/wcsph" ] || fail "--only is: wcsph has a run folder"
+if "$gravelsph" study "$work/tiny.toml" --out "$work/only" --only nothing > /dev/null 2> "$work/none.err"; then
+  fail "--only matching no variant should fail"
+fi
+grep -q "no variant" "$work/none.err" || fail "no error for --only matching nothing: $(cat "$work/none.err")"
+echo "--only: selected variant run, the other listed"
 
 # Interrupted after its first checkpoint, the run is resumed by the next invocation.
 cat > "$work/long.toml" <<TOML

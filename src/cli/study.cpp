@@ -211,7 +211,10 @@ int study(const StudyOptions& o) {
   say(s.name, fmt::format("table {}, report {}", (dir / "table.csv").string(), (dir / "report.md").string()));
   std::cout << (dir / "report.md").string() << std::endl;
   if (stop_requested) return 130;
-  const bool all_done = std::all_of(rows.begin(), rows.end(), [](const auto& r) { return r.status == "finished"; });
+  // The exit status is that of the variants selected (all without --only).
+  bool all_done = true;
+  for (std::size_t i = 0; i < rows.size(); ++i)
+    if (selected(s.variants[i]) && rows[i].status != "finished") all_done = false;
   return all_done ? 0 : 1;
 }
 
