@@ -27,6 +27,9 @@ void ParticleTransfer::bin(const Grid& grid, std::span<const double> x, std::spa
   sorted_.resize(n);
   next_.assign(cell_start_.begin(), cell_start_.end() - 1);  // reused: no allocation once sized
   for (std::size_t a = 0; a < n; ++a) sorted_[next_[cell_of_[a]]++] = static_cast<std::uint32_t>(a);
+  cell_scale_.assign(cells + 1, 0.0);
+  for (std::size_t a = 0; a < n; ++a)
+    cell_scale_[cell_of_[a]] = std::max(cell_scale_[cell_of_[a]], scale.empty() ? 1.0 : scale[a]);
 }
 
 template <class F>
@@ -45,11 +48,21 @@ void ParticleTransfer::for_each_near(Staggering s, int i, int k, F&& f) const {
     k1 = std::min(g.nz - 1, k1);
   }
   const double period = g.nx * g.dx, period_z = g.nz * g.dx, inv_dx = 1.0 / g.dx;
+  // How far (in cells) the node lies outside cell ii or kk along one axis; along a periodic axis the
+  // nearest image is not the window's, so no cell is passed over there.
+  const auto gap = [](bool periodic, double node, int cell) {
+    return periodic ? 0.0 : std::max({0.0, cell - node, node - (cell + 1)});
+  };
+  const double fxn = (xn - g.x0) * inv_dx, fzn = (zn - g.z0) * inv_dx;
   for (int ii = i0; ii <= i1; ++ii) {
     const int col = g.column(ii);
     if (col < 0) continue;
+    const double gap_x = gap(g.periodic_x, fxn, ii);
     for (int kk = k0; kk <= k1; ++kk) {
       const std::size_t c = g.cell(col, g.row(kk));
+      // No particle of the cell reaches the node: its B-spline weights, 1.5 s_a cells wide, are all 0.
+      const double reach_c = 1.5 * cell_scale_[c];
+      if (gap_x >= reach_c || gap(g.periodic_z, fzn, kk) >= reach_c) continue;
       for (std::uint32_t n = cell_start_[c]; n < cell_start_[c + 1]; ++n) {
         const std::uint32_t a = sorted_[n];
         double ddx = x_[a] - xn;

@@ -63,6 +63,7 @@ class ParticleTransfer {
   std::span<const double> x_, z_, scale_;
   double max_scale_ = 1.0;
   std::vector<std::uint32_t> cell_start_, sorted_, cell_of_, next_;
+  std::vector<double> cell_scale_;  // the largest support scale of the particles in each cell (0: empty)
 };
 
 }  // namespace gs::mesh
