@@ -27,7 +27,7 @@ from plot_run import read_csv  # noqa: E402
 TEXT_COLUMNS = ("variant", "status", "case", "geometry", "scheme")
 # Columns shown as percentages, and the digits of the others.
 PERCENT = {"max_density_variation [-]", "mass_drift [-]", "pressure_noise [-]", "velocity_noise [-]",
-           "period_error [-]", "mechanical_energy_loss [-]"}
+           "period_error [-]", "mechanical_energy_loss [-]", "uniformity [-]", "discharge_error [-]"}
 
 
 def read_table(path):
