@@ -2,8 +2,8 @@
 # `gravelsph study` on a tiny study (two variants of the standing wave, a few steps each): the table
 # has both rows with the expected columns, the report exists, a second invocation runs nothing and
 # one with other parameters refuses the earlier runs' folders.
-# A failing variant is marked failed and does not stop the other; --only selects variants by name. A study interrupted with SIGINT
-# while its run writes checkpoints resumes that run.
+# A failing variant is marked failed and does not stop the other; --only selects variants by name.
+# A study interrupted with SIGINT while its run writes checkpoints resumes that run.
 #   tests/study_runs_variants.sh GRAVELSPH SOURCE_DIR
 set -euo pipefail
 gravelsph=$1 source=$2

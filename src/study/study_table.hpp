@@ -13,9 +13,10 @@ struct TableRow {
   std::vector<double> values;  // one per table_columns()
 };
 
-// The numeric columns, each with its unit: steps, wall time, the open channel's steadiness (the time
-// from which it is steady), uniformity, depth, discharge error and wall height, the noise figures, RMSE, the log-law
-// and sigmoid fits (Tables 4-5), mass drift, the standing wave's period, energy decay and level drift.
+// The numeric columns, each with its unit: steps, wall time, mass drift, the open channel's steadiness
+// (the time from which it is steady), uniformity, depth, discharge error and wall height, the noise
+// figures, RMSE, the log-law and sigmoid fits (Tables 4-5), the standing wave's period, energy decay
+// and level drift.
 const std::vector<std::string>& table_columns();
 
 // The row of a run folder; status is the study's word for it ("finished", "failed", ...).
