@@ -10,6 +10,13 @@ gravelsph=$1 source=$2
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 fail() { echo "$*"; exit 1; }
+# refused ERR_FILE MESSAGE WHAT STUDY_ARGS...: the study must fail, saying MESSAGE on standard error.
+refused() {
+  local err=$1 message=$2 what=$3
+  shift 3
+  if "$gravelsph" study "$@" > /dev/null 2> "$err"; then fail "$what ran instead of being refused"; fi
+  grep -q -- "$message" "$err" || fail "no error for $what: $(cat "$err")"
+}
 
 cat > "$work/tiny.toml" <<TOML
 [study]
@@ -48,10 +55,8 @@ echo "first invocation: $(grep -c 'done ' "$work/first.err") variants run"
 grep -q "0 to run" "$work/second.err" || fail "the second invocation ran again: $(cat "$work/second.err")"
 [ "$(grep -c 'finished already' "$work/second.err")" -eq 2 ] || fail "both variants should be skipped"
 echo "second invocation: both variants skipped"
-if "$gravelsph" study "$work/tiny.toml" --out "$work/out" --set numerics.end_time=0.06 > /dev/null 2> "$work/changed.err"; then
-  fail "a study whose parameters changed ran over the earlier runs"
-fi
-grep -q "holds a run with other parameters" "$work/changed.err" || fail "no error for changed parameters: $(cat "$work/changed.err")"
+refused "$work/changed.err" "holds a run with other parameters" "a study whose parameters changed" \
+  "$work/tiny.toml" --out "$work/out" --set numerics.end_time=0.06
 echo "changed parameters: refused"
 
 # A variant that fails (WCSPH stopped as unstable at once) is marked failed; the other still runs.
@@ -84,10 +89,7 @@ echo "failed variant marked failed, the other finished"
 grep -q "^isph,finished," "$work/only/table.csv" || fail "--only is: isph did not run: $(cat "$work/only/table.csv")"
 grep -q "^wcsph,new," "$work/only/table.csv" || fail "--only is: wcsph should be listed, not run: $(cat "$work/only/table.csv")"
 [ ! -d "$work/only/wcsph" ] || fail "--only is: wcsph has a run folder"
-if "$gravelsph" study "$work/tiny.toml" --out "$work/only" --only nothing > /dev/null 2> "$work/none.err"; then
-  fail "--only matching no variant should fail"
-fi
-grep -q "no variant" "$work/none.err" || fail "no error for --only matching nothing: $(cat "$work/none.err")"
+refused "$work/none.err" "no variant" "--only matching no variant" "$work/tiny.toml" --out "$work/only" --only nothing
 echo "--only: selected variant run, the other listed"
 
 # Interrupted after its first checkpoint, the run is resumed by the next invocation.
