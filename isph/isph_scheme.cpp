@@ -20,10 +20,9 @@ void IsphScheme::initialise(SimState& state) {
   // An incompressible fluid keeps its reference density.
   std::fill(ps.rho.begin(), ps.rho.end(), state.fluid.rho0);
   if (params_.pressure_equation == "particle") {
-    if (state.porous || state.fixes.find<PorousInflow>() || state.fixes.find<ImaginaryWallOutflow>() ||
-        !state.neighbours.smoothing_scale().empty())
+    if (state.fixes.find<PorousInflow>() || state.fixes.find<ImaginaryWallOutflow>())
       throw std::invalid_argument(
-          "isph.pressure_equation = \"particle\" supports clear water only (no porous medium, inflow or outflow)");
+          "isph.pressure_equation = \"particle\" does not support the porous inflow or the imaginary-wall outflow");
     ppe_ = std::make_unique<ParticlePpe>(params_.ppe);
     sparse_solver_ = make_sparse_solver(params_.linear_solver, params_.petsc_options);
     return;  // no mesh
@@ -231,17 +230,17 @@ void IsphScheme::project_on_particles(SimState& state, double dt, StepInfo& info
     }
   }
   const SparseSystem& system =
-      beta < 1.0 ? ppe_->assemble(state, src_u_, src_w_, dt) : ppe_->assemble(state, us_, ws_, dt);
+      beta < 1.0 ? ppe_->assemble(state, src_u_, src_w_, drag_, dt) : ppe_->assemble(state, us_, ws_, drag_, dt);
   times_.mark(Phase::MeshTransfer);
   ppe_->gather(ps.p, unknowns_);
   last_solve_ = sparse_solver_->solve(system, unknowns_);
   times_.mark(Phase::PressureSolve);
   ppe_->scatter(unknowns_, ps.p);
   ppe_->gradient(state, ps.p, ax_, az_);  // the forces are spent: their arrays take the gradient
-  const double c = dt / rho0;
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     if (ps.kind[i] != Kind::Fluid) continue;
+    const double c = dt / (rho0 * (1.0 + dt * drag_[i]));
     ps.u[i] = us_[i] - c * ax_[i];
     ps.w[i] = ws_[i] - c * az_[i];
   }

@@ -39,7 +39,7 @@ struct Parameters {
   bool kernel_gradient_correction = false;
   double correction_min_determinant = KernelCorrection::default_min_determinant;
   // "mesh" (the default, above) or "particle": the pressure Poisson equation on the particles
-  // (isph/particle_ppe.hpp), with these options; clear water only.
+  // (isph/particle_ppe.hpp), with these options; no inflow or outflow.
   std::string pressure_equation = "mesh";
   PpeOptions ppe;
   // The fraction of the divergence of u^n that the particle PPE's source includes (1: D(u*), the

@@ -25,29 +25,39 @@ double second_derivative(const WendlandC2& k, double r) {
   return -5.0 * k.sigma_h2 * t * t * (1.0 - 2.0 * q);
 }
 
-// The Laplacian's pair weight k_ab (lap p_a = sum_b V_b k_ab (p_b - p_a)).
+// The Laplacian's pair weight k_ab (lap p_a = sum_b V_b k_ab (p_b - p_a)), with the pair's smoothing
+// length h (s_a + s_b) / 2 where the particles carry smoothing scales s (a porous bed).
 template <class Kernel>
 struct LaplacianWeight {
   Kernel kernel;
   bool higher_order;
   double eta2;
+  const double* scale = nullptr;
   [[nodiscard]] double operator()(const Pair& pr) const {
-    if (higher_order) return 0.5 * (second_derivative(kernel, std::sqrt(pr.r2)) - pr.F);
-    return -2.0 * pr.F * pr.r2 / (pr.r2 + eta2);
+    const double sab = scale ? 0.5 * (scale[pr.a] + scale[pr.b]) : 1.0;
+    if (higher_order) {
+      if (!scale) return 0.5 * (second_derivative(kernel, std::sqrt(pr.r2)) - pr.F);
+      return 0.5 * (second_derivative(Kernel(kernel.h * sab, kernel.inv_h / sab), std::sqrt(pr.r2)) - pr.F);
+    }
+    return -2.0 * pr.F * pr.r2 / (pr.r2 + eta2 * sab * sab);
   }
 };
 
-// Sweep 1: position divergence, kernel density, correction matrix, velocity gradient, the wall rows'
-// weights, and the number of matrix entries of every row.
+// Sweep 1: position divergence, kernel density, correction matrix, the gradient of the superficial
+// velocity phi u* and of the coefficient c, the wall rows' weights, and the number of matrix entries of
+// every row. A wall shows a fluid neighbour a the superficial velocity c_a u*_w of a wall at rest
+// (u*_w = dt g), so that it adds nothing to a's divergence in still water.
 struct Geometry {
   static constexpr bool needs_W = true;
   const ParticleSet& ps;
   const double *us, *ws;
-  double inv_rho0, rho0, gx, gz;
-  double *div_r, *rho_hat, *m, *g, *wsum, *wrhs;
+  const double *vol, *c;
+  double rho0, gx, gz;
+  double *div_r, *rho_hat, *m, *g, *gc, *wsum, *wrhs;
   int* count;
   struct Acc {
-    double divr = 0, rhohat = 0, mxx = 0, mxz = 0, mzz = 0, gxx = 0, gxz = 0, gzx = 0, gzz = 0, wsum = 0, wrhs = 0;
+    double divr = 0, rhohat = 0, mxx = 0, mxz = 0, mzz = 0, gxx = 0, gxz = 0, gzx = 0, gzz = 0, gcx = 0, gcz = 0,
+           wsum = 0, wrhs = 0;
     int count = 0;
   };
   Acc begin(std::uint32_t) const { return {}; }
@@ -55,13 +65,13 @@ struct Geometry {
     const std::uint32_t a = pr.a, b = pr.b;
     const bool fa = ps.kind[a] == Kind::Fluid, fb = ps.kind[b] == Kind::Fluid;
     if (!fa && !fb) return;
-    const double va = ps.m[a] * inv_rho0, vb = ps.m[b] * inv_rho0;
+    const double va = vol[a], vb = vol[b];
     const double F = pr.F, dx = pr.dx, dz = pr.dz;
     const double fr2 = -F * pr.r2;
     acc.divr += vb * fr2;
     div_r[b] += va * fr2;
-    acc.rhohat += ps.m[b] * pr.W;
-    rho_hat[b] += ps.m[a] * pr.W;
+    acc.rhohat += rho0 * vb * pr.W;
+    rho_hat[b] += rho0 * va * pr.W;
     const double mxx = -F * dx * dx, mxz = -F * dx * dz, mzz = -F * dz * dz;
     acc.mxx += vb * mxx;
     acc.mxz += vb * mxz;
@@ -69,7 +79,16 @@ struct Geometry {
     m[3 * b] += va * mxx;
     m[3 * b + 1] += va * mxz;
     m[3 * b + 2] += va * mzz;
-    const double du = F * (us[b] - us[a]), dw = F * (ws[b] - ws[a]);
+    const double ca = c ? c[a] : 1.0, cb = c ? c[b] : 1.0;
+    const double phi_a = fa ? ps.phi[a] : cb, phi_b = fb ? ps.phi[b] : ca;
+    const double du = F * (phi_b * us[b] - phi_a * us[a]), dw = F * (phi_b * ws[b] - phi_a * ws[a]);
+    if (c && fa && fb) {
+      const double dc = F * (cb - ca);
+      acc.gcx += vb * dc * dx;
+      acc.gcz += vb * dc * dz;
+      gc[2 * b] += va * dc * dx;
+      gc[2 * b + 1] += va * dc * dz;
+    }
     acc.gxx += vb * du * dx;
     acc.gxz += vb * du * dz;
     acc.gzx += vb * dw * dx;
@@ -100,6 +119,10 @@ struct Geometry {
     g[4 * a + 1] += acc.gxz;
     g[4 * a + 2] += acc.gzx;
     g[4 * a + 3] += acc.gzz;
+    if (c) {
+      gc[2 * a] += acc.gcx;
+      gc[2 * a + 1] += acc.gcz;
+    }
     wsum[a] += acc.wsum;
     wrhs[a] += acc.wrhs;
     count[a] += acc.count;
@@ -112,7 +135,7 @@ struct LaplacianMoment {
   static constexpr bool needs_W = false;
   const ParticleSet& ps;
   LaplacianWeight<Kernel> weight;
-  double inv_rho0;
+  const double* vol;
   double* e;
   struct Acc {
     double x = 0, z = 0;
@@ -122,7 +145,7 @@ struct LaplacianMoment {
     const std::uint32_t a = pr.a, b = pr.b;
     if (ps.kind[a] != Kind::Fluid && ps.kind[b] != Kind::Fluid) return;
     const double k = weight(pr);
-    const double vb = ps.m[b] * inv_rho0 * k, va = ps.m[a] * inv_rho0 * k;
+    const double vb = vol[b] * k, va = vol[a] * k;
     acc.x -= vb * pr.dx;
     acc.z -= vb * pr.dz;
     e[2 * b] += va * pr.dx;
@@ -134,16 +157,33 @@ struct LaplacianMoment {
   }
 };
 
-// The pair weight with the linear correction: V_b (k_ab - e_a . L_a grad_a W_ab); sign = +1 for a's
-// row, -1 for b's (grad_b W_ba = -grad_a W_ab).
-inline double corrected_weight(double v, double k, const double* e_all, const double* L_all, std::uint32_t i,
-                               const Pair& pr, double sign) {
-  if (!e_all) return v * k;
+// The coefficients of div(c grad p) at particle i (c = phi / (1 + dt K); null: clear water, c = 1).
+struct Coefficient {
+  const double* c = nullptr;   // per particle
+  const double* gc = nullptr;  // grad c per particle (x, z), in the divergence's gradient form
+  [[nodiscard]] double at(std::uint32_t i) const { return c ? c[i] : 1.0; }
+  // The plain pair weight's coefficient: the harmonic mean of the two, or the fluid's own beside a wall.
+  [[nodiscard]] double mean(std::uint32_t a, std::uint32_t b, bool fa, bool fb) const {
+    if (!c) return 1.0;
+    if (!fa) return c[b];
+    if (!fb) return c[a];
+    return 2.0 * c[a] * c[b] / (c[a] + c[b]);
+  }
+};
+
+// The pair weight with the linear correction, V_b (c_i (k_ab - e_i . L_i grad_i W_ab) + grad c_i . L_i
+// grad_i W_ab): exact for div(c grad p) = c lap p + grad c . grad p of a linear p. Without the
+// correction (e_all null): V_b c_ib k_ab. sign = +1 for a's row, -1 for b's (grad_b W_ba = -grad_a W_ab).
+inline double corrected_weight(double v, double k, const double* e_all, const double* L_all, const Coefficient& cf,
+                               std::uint32_t i, std::uint32_t j, bool fi, bool fj, const Pair& pr, double sign) {
+  if (!e_all) return v * cf.mean(i, j, fi, fj) * k;
   const double* e = e_all + 2 * i;
   const double* L = L_all + 4 * i;
   const double gx = sign * pr.F * pr.dx, gz = sign * pr.F * pr.dz;
   const double lx = L[0] * gx + L[1] * gz, lz = L[2] * gx + L[3] * gz;
-  return v * (k - (e[0] * lx + e[1] * lz));
+  if (!cf.c) return v * (k - (e[0] * lx + e[1] * lz));
+  const double* gc = cf.gc + 2 * i;
+  return v * (cf.c[i] * (k - (e[0] * lx + e[1] * lz)) + gc[0] * lx + gc[1] * lz);
 }
 
 // Sweep 2: the matrix entries, into each row's slots.
@@ -152,7 +192,8 @@ struct Matrix {
   static constexpr bool needs_W = true;
   const ParticleSet& ps;
   LaplacianWeight<Kernel> weight;
-  double inv_rho0;
+  const double* vol;
+  Coefficient cf;
   const int* unknown;
   const unsigned char* surface;
   const double* wsum;
@@ -187,7 +228,8 @@ struct Matrix {
     const double kappa = (fa || fb) ? weight(pr) : 0.0;
     if (ua) {
       if (fa) {
-        const double k0 = ps.m[b] * inv_rho0 * kappa, k = corrected_weight(ps.m[b] * inv_rho0, kappa, e, L, a, pr, 1.0);
+        const double k0 = vol[b] * cf.mean(a, b, fa, fb) * kappa,
+                     k = corrected_weight(vol[b], kappa, e, L, cf, a, b, fa, fb, pr, 1.0);
         acc.diag += k;
         acc.plain += k0;
         if (ub) put(a, b, -k, -k0);
@@ -197,7 +239,8 @@ struct Matrix {
     }
     if (ub) {
       if (fb) {
-        const double k0 = ps.m[a] * inv_rho0 * kappa, k = corrected_weight(ps.m[a] * inv_rho0, kappa, e, L, b, pr, -1.0);
+        const double k0 = vol[a] * cf.mean(b, a, fb, fa) * kappa,
+                     k = corrected_weight(vol[a], kappa, e, L, cf, b, a, fb, fa, pr, -1.0);
         diag[b] += k;
         diag_plain[b] += k0;
         if (ua) put(b, a, -k, -k0);
@@ -219,7 +262,7 @@ struct Gradient {
   static constexpr bool needs_W = false;
   const ParticleSet& ps;
   const double* p;
-  double inv_rho0;
+  const double* vol;
   double *gx, *gz;
   struct Acc {
     double x = 0, z = 0;
@@ -231,14 +274,12 @@ struct Gradient {
     if (!fa && !fb) return;
     const double s = (p[b] - p[a]) * pr.F;
     if (fa) {
-      const double vb = ps.m[b] * inv_rho0;
-      acc.x += vb * s * pr.dx;
-      acc.z += vb * s * pr.dz;
+      acc.x += vol[b] * s * pr.dx;
+      acc.z += vol[b] * s * pr.dz;
     }
     if (fb) {
-      const double va = ps.m[a] * inv_rho0;
-      gx[b] += va * s * pr.dx;
-      gz[b] += va * s * pr.dz;
+      gx[b] += vol[a] * s * pr.dx;
+      gz[b] += vol[a] * s * pr.dz;
     }
   }
   void finish(std::uint32_t a, const Acc& acc) {
@@ -253,7 +294,7 @@ struct LaplacianOf {
   const ParticleSet& ps;
   LaplacianWeight<Kernel> weight;
   const double* f;
-  double inv_rho0;
+  const double* vol;
   double* out;
   const double* e;
   const double* L;
@@ -266,8 +307,8 @@ struct LaplacianOf {
     const bool fa = ps.kind[a] == Kind::Fluid, fb = ps.kind[b] == Kind::Fluid;
     if (!fa && !fb) return;
     const double k = weight(pr), df = f[b] - f[a];
-    if (fa) acc.s += corrected_weight(ps.m[b] * inv_rho0, k, e, L, a, pr, 1.0) * df;
-    if (fb) out[b] -= corrected_weight(ps.m[a] * inv_rho0, k, e, L, b, pr, -1.0) * df;
+    if (fa) acc.s += corrected_weight(vol[b], k, e, L, {}, a, b, fa, fb, pr, 1.0) * df;
+    if (fb) out[b] -= corrected_weight(vol[a], k, e, L, {}, b, a, fb, fa, pr, -1.0) * df;
   }
   void finish(std::uint32_t a, const Acc& acc) { out[a] += acc.s; }
 };
@@ -304,27 +345,38 @@ struct WallProximity {
   }
 };
 
+// The particles' smoothing scales (null: one smoothing length).
+const double* scale_of(const SimState& s) {
+  const auto& scale = s.neighbours.smoothing_scale();
+  return scale.empty() ? nullptr : scale.data();
+}
+
 template <class V>
 void zero(V& v, std::size_t n) {
   if (n > v.capacity()) v.reserve(n + n / 16);
   v.assign(n, typename V::value_type{});
 }
 
-void require_one_smoothing_length(const SimState& s) {
-  if (!s.neighbours.smoothing_scale().empty())
-    throw std::invalid_argument(
-        "isph.pressure_equation = \"particle\" needs one smoothing length (clear water): it does not support "
-        "porous media");
-}
 
 }  // namespace
 
 const SparseSystem& ParticlePpe::assemble(const SimState& s, std::span<const double> us, std::span<const double> ws,
-                                          double dt) {
-  require_one_smoothing_length(s);
+                                          std::span<const double> drag, double dt) {
   const ParticleSet& ps = s.particles;
   const std::size_t n = ps.size();
   const double rho0 = s.fluid.rho0, inv_rho0 = 1.0 / rho0, h = s.discretisation.h, l0 = s.discretisation.l0;
+  // Bulk volumes m / (rho0 phi) (walls m / rho0), and the operator's coefficient c = phi / (1 + dt K).
+  porous_ = s.porous.has_value();
+  zero(vol_, n);
+  zero(c_, porous_ ? n : 0);
+  zero(gc_, porous_ ? 2 * n : 0);
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    const bool fluid = ps.kind[i] == Kind::Fluid;
+    vol_[i] = fluid ? ps.m[i] * inv_rho0 / ps.phi[i] : ps.m[i] * inv_rho0;
+    if (porous_) c_[i] = fluid ? ps.phi[i] / (1.0 + dt * (drag.empty() ? 0.0 : drag[i])) : 1.0;
+  }
+  const double* c = porous_ ? c_.data() : nullptr;
   if (rho_hat0_h_ != h) {  // the kernel density of a full square lattice of spacing l0
     rho_hat0_ = 0.0;
     with_kernel(s.discretisation.kernel, h, [&](const auto& k) {
@@ -344,15 +396,17 @@ const SparseSystem& ParticlePpe::assemble(const SimState& s, std::span<const dou
 
   // 1. Geometry and the divergence's parts.
   {
-    Geometry geo{ps,           us.data(),   ws.data(), inv_rho0,     rho0,         s.fluid.gx, s.fluid.gz, div_r_.data(),
-                 rho_hat_.data(), m_.data(), g_.data(), wsum_.data(), wrhs_.data(), count_.data()};
+    Geometry geo{ps,         us.data(),  ws.data(),     vol_.data(),    c,         rho0,
+                 s.fluid.gx, s.fluid.gz, div_r_.data(), rho_hat_.data(), m_.data(), g_.data(),
+                 gc_.data(), wsum_.data(), wrhs_.data(), count_.data()};
     with_kernel(s.discretisation.kernel, h,
                 [&](const auto& k) { for_each_pair(s.neighbours, ps, s.domain, k, geo); });
   }
   const double w0 = with_kernel(s.discretisation.kernel, h, [](const auto& k) { return k.W(0.0); });
+  const double* scale = scale_of(s);
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
-    rho_hat_[i] += ps.m[i] * w0;
+    rho_hat_[i] += scale ? rho0 * vol_[i] * w0 / (scale[i] * scale[i]) : ps.m[i] * w0;
     const bool fluid = ps.kind[i] == Kind::Fluid;
     const double mxx = m_[3 * i], mxz = m_[3 * i + 1], mzz = m_[3 * i + 2], det = mxx * mzz - mxz * mxz;
     double* L = &inv_[4 * i];
@@ -367,13 +421,19 @@ const SparseSystem& ParticlePpe::assemble(const SimState& s, std::span<const dou
     const double* G = &g_[4 * i];
     div_u_[i] = opt_.higher_order_source ? L[0] * G[0] + L[1] * G[1] + L[2] * G[2] + L[3] * G[3] : G[0] + G[3];
     surface_[i] = fluid && div_r_[i] < opt_.surface_threshold;
+    if (porous_ && opt_.higher_order_source) {  // grad c in the divergence's form
+      double* gc = &gc_[2 * i];
+      const double x = gc[0], z = gc[1];
+      gc[0] = L[0] * x + L[1] * z;
+      gc[1] = L[2] * x + L[3] * z;
+    }
   }
 
   zero(e_, 2 * n);
   if (opt_.linear_laplacian) {
     with_kernel(s.discretisation.kernel, h, [&](const auto& k) {
       using K = std::decay_t<decltype(k)>;
-      LaplacianMoment<K> mom{ps, {k, opt_.higher_order_laplacian, 0.01 * h * h}, inv_rho0, e_.data()};
+      LaplacianMoment<K> mom{ps, {k, opt_.higher_order_laplacian, 0.01 * h * h, scale}, vol_.data(), e_.data()};
       for_each_pair(s.neighbours, ps, s.domain, k, mom);
     });
   }
@@ -384,7 +444,7 @@ const SparseSystem& ParticlePpe::assemble(const SimState& s, std::span<const dou
 const SparseSystem& ParticlePpe::build(const SimState& s) {
   const ParticleSet& ps = s.particles;
   const std::size_t n = ps.size();
-  const double rho0 = s.fluid.rho0, inv_rho0 = 1.0 / rho0, h = s.discretisation.h, dt = dt_;
+  const double rho0 = s.fluid.rho0, h = s.discretisation.h, dt = dt_;
   // 2. Unknowns and row slots.
   unknown_.assign(n, -1);
   rows_.clear();
@@ -422,8 +482,9 @@ const SparseSystem& ParticlePpe::build(const SimState& s) {
   with_kernel(s.discretisation.kernel, h, [&](const auto& k) {
     using K = std::decay_t<decltype(k)>;
     Matrix<K> mat{ps,
-                  {k, opt_.higher_order_laplacian, 0.01 * h * h},
-                  inv_rho0,
+                  {k, opt_.higher_order_laplacian, 0.01 * h * h, scale_of(s)},
+                  vol_.data(),
+                  {porous_ ? c_.data() : nullptr, porous_ ? gc_.data() : nullptr},
                   unknown_.data(),
                   surface_.data(),
                   wsum_.data(),
@@ -535,7 +596,7 @@ void ParticlePpe::gradient(const SimState& s, std::span<const double> p, std::sp
   const std::size_t n = s.particles.size();
   std::fill(gx.begin(), gx.begin() + static_cast<std::ptrdiff_t>(n), 0.0);
   std::fill(gz.begin(), gz.begin() + static_cast<std::ptrdiff_t>(n), 0.0);
-  Gradient grad{s.particles, p.data(), 1.0 / s.fluid.rho0, gx.data(), gz.data()};
+  Gradient grad{s.particles, p.data(), vol_.data(), gx.data(), gz.data()};
   with_kernel(s.discretisation.kernel, s.discretisation.h,
               [&](const auto& k) { for_each_pair(s.neighbours, s.particles, s.domain, k, grad); });
 #pragma omp parallel for schedule(static)
@@ -579,12 +640,11 @@ void ParticlePpe::stop_at_walls(SimState& s, double reach) {
 }
 
 void ParticlePpe::laplacian(const SimState& s, std::span<const double> f, std::span<double> out) const {
-  require_one_smoothing_length(s);
   std::fill(out.begin(), out.begin() + static_cast<std::ptrdiff_t>(s.particles.size()), 0.0);
   const double h = s.discretisation.h;
   with_kernel(s.discretisation.kernel, h, [&](const auto& k) {
     using K = std::decay_t<decltype(k)>;
-    LaplacianOf<K> lap{s.particles, {k, opt_.higher_order_laplacian, 0.01 * h * h}, f.data(), 1.0 / s.fluid.rho0,
+    LaplacianOf<K> lap{s.particles, {k, opt_.higher_order_laplacian, 0.01 * h * h, scale_of(s)}, f.data(), vol_.data(),
                        out.data(), opt_.linear_laplacian && e_.size() >= 2 * s.particles.size() ? e_.data() : nullptr,
                        inv_.data()};
     for_each_pair(s.neighbours, s.particles, s.domain, k, lap);
@@ -593,7 +653,7 @@ void ParticlePpe::laplacian(const SimState& s, std::span<const double> f, std::s
 
 std::size_t ParticlePpe::bytes() const {
   std::size_t b = 0;
-  for (const auto* v : {&div_r_, &rho_hat_, &m_, &g_, &wsum_, &wrhs_, &div_u_, &diag_, &diag_plain_, &inv_, &e_, &slot_value_, &slot_plain_, &wall_c_, &wall_nx_, &wall_nz_})
+  for (const auto* v : {&vol_, &c_, &gc_, &div_r_, &rho_hat_, &m_, &g_, &wsum_, &wrhs_, &div_u_, &diag_, &diag_plain_, &inv_, &e_, &slot_value_, &slot_plain_, &wall_c_, &wall_nx_, &wall_nz_})
     b += v->capacity() * sizeof(double);
   for (const auto* v : {&count_, &unknown_, &cursor_, &rows_, &slot_column_, &slot_begin_})
     b += v->capacity() * sizeof(int);

@@ -1,11 +1,13 @@
 #pragma once
 // The particle pressure Poisson equation of the incompressible scheme (isph.pressure_equation =
 // "particle"; docs/model-choices.md, "Particle pressure Poisson equation (issue 6)"), beside the mesh
-// one. Clear water only (phi = 1): set-up refuses it for porous cases.
+// one, in clear water and in a porous bed (no inflow or outflow yet).
 //
 // Unknowns: the pressure of every fluid particle that is not on the free surface and of every wall
 // particle with a fluid neighbour.
-//   fluid row a:   -lap(p)_a = -(rho0 / dt) D_a (+ ECS),  with D_a the divergence of u* at a;
+//   fluid row a:   -div(c grad p)_a = -(rho0 / dt) D_a (+ ECS),  with D_a the divergence of the
+//                  superficial velocity phi u* at a and c = phi / (1 + dt K) (K the drag rate of Eq. 6,
+//                  implicit as in the prediction; c = 1 in clear water);
 //   surface:       p = 0 where div r_a = -sum_b V_b F_ab r_ab^2 < surface_threshold (Lee et al. 2008);
 //   wall row w:    p_w - sum_f W_wf p_f / sum_f W_wf = rho0 sum_f W_wf g . (r_w - r_f) / sum_f W_wf
 //                  (the hydrostatic extrapolation of Adami, Hu & Adams 2012 for walls at rest; above
@@ -13,20 +15,24 @@
 //                  at 0 pushed the fluid at the contact line down and off the wall).
 // Walls enter the divergence with the predicted velocity dt g (a wall at rest that the pressure holds
 // up), so that still water has D = 0 and the hydrostatic field solves the system.
-// Divergence D_a (with V_b = m_b / rho0, grad_a W_ab = F_ab r_ab):
-//   standard:     sum_b V_b (u*_b - u*_a) . grad_a W_ab (Cummins & Rudman 1999; Shao & Lo's
+// Volumes are bulk volumes V_b = m_b / (rho0 phi_b) (walls m_b / rho0); a pair's kernel has the mean of
+// the two smoothing lengths (scaled with porosity in a bed).
+// Divergence D_a (grad_a W_ab = F_ab r_ab; q = phi u*, a wall showing a the q = c_a dt g of a wall at
+// rest, so that still water has D = 0 in the bed as well):
+//   standard:     sum_b V_b (q_b - q_a) . grad_a W_ab (Cummins & Rudman 1999; Shao & Lo's
 //                 density-invariant source with rho* from the discrete continuity equation);
 //   higher_order: -(1/rho) D rho_a/Dt, the kernel-exact rate of the kernel density, with the corrected
 //                 gradient L_a grad_a W_ab, L_a = (sum_b V_b r_ba (x) grad_a W_ab)^-1 (after Khayyer &
 //                 Gotoh 2009 and the corrected ISPH of Khayyer, Gotoh & Shao 2008): exact for linear fields.
-// Laplacian lap(p)_a = sum_b V_b k_ab (p_b - p_a):
+// Laplacian lap(p)_a = sum_b V_b k_ab (p_b - p_a); with porosity div(c grad p)_a = sum_b V_b c_ab k_ab
+// (p_b - p_a), c_ab the harmonic mean of c_a and c_b (c_a beside a wall):
 //   standard:     k = -2 F r^2 / (r^2 + eta^2), eta^2 = 0.01 h^2 (Cummins & Rudman 1999, Shao & Lo 2003);
 //   higher_order: k = (W'' - W'/r) / 2, Khayyer & Gotoh's (2010) 2D form from the divergence of the
 //                 kernel's gradient, w'' - w'/r, with the factor 1/2 that makes it exact for quadratic
 //                 fields with a normalised kernel (its second moment, int r^2 (W'' - W'/r) dA, is 8,
 //                 against 4 for -2 W'/r).
 // Error-compensating source (Khayyer & Gotoh 2011), with eps_a = rho^_a / rho^_0 - 1 the error of the
-// kernel density rho^_a = sum_b m_b W_ab against its value on a full lattice:
+// kernel density rho^_a = sum_b rho0 V_b W_ab against its value on a full lattice:
 //   D_a += |eps_a| D_a - |dt D_a| eps_a / dt, only where the support is full (neither a surface particle
 //   nor a neighbour of one).
 // The scheme passes u* - (1 - beta) u^n as the velocity (isph.ppe_divergence_feedback = beta).
@@ -48,7 +54,9 @@ struct PpeOptions {
   bool higher_order_laplacian = false;
   bool error_compensation = false;
   // The Laplacian made exact for linear fields (where the support is cut by the surface or disorder):
-  // lap(p)_a - grad p_a . e_a, e_a = sum_b V_b k_ab r_ba, grad p_a the corrected gradient.
+  // lap(p)_a - grad p_a . e_a, e_a = sum_b V_b k_ab r_ba, grad p_a the corrected gradient; with porosity
+  // c_a (lap(p)_a - grad p_a . e_a) + grad c_a . grad p_a, grad c_a in the divergence's form (so that the
+  // hydrostatic field solves still water over a bed exactly).
   bool linear_laplacian = true;
   double surface_threshold = 1.5;  // div r below it: free surface (2 in the bulk of a 2D lattice)
 };
@@ -59,8 +67,10 @@ class ParticlePpe {
   [[nodiscard]] const PpeOptions& options() const { return opt_; }
 
   // Classifies the particles and assembles the system from the predicted velocities (us, ws of every
-  // particle; walls: dt g) for a step dt. The storage is kept from call to call.
-  const SparseSystem& assemble(const SimState& s, std::span<const double> us, std::span<const double> ws, double dt);
+  // particle; walls: dt g) and the drag rates K (empty: none) for a step dt. The storage is kept from
+  // call to call.
+  const SparseSystem& assemble(const SimState& s, std::span<const double> us, std::span<const double> ws,
+                               std::span<const double> drag, double dt);
   // The unknowns of a particle pressure (the initial guess), and back: p of every particle (0 on the
   // surface and for walls without fluid neighbours).
   void gather(std::span<const double> p, std::vector<double>& x) const;
@@ -72,8 +82,8 @@ class ParticlePpe {
   // (m; measured by its wall kernel sum c = sum_w V_w W against c at `reach` from a flat wall of the
   // lattice) loses its velocity along -n, n = -sum_w V_w grad W the direction away from the walls.
   void stop_at_walls(SimState& s, double reach);
-  // lap(f) at the fluid particles by the chosen Laplacian (0 elsewhere), with the geometry (correction
-  // matrices, moments) of the last assemble() on the same positions.
+  // lap(f) at the fluid particles by the chosen Laplacian (0 elsewhere; c = 1), with the geometry
+  // (volumes, correction matrices, moments) of the last assemble() on the same positions.
   void laplacian(const SimState& s, std::span<const double> f, std::span<double> out) const;
 
   // Of the last assemble(), per particle:
@@ -94,6 +104,8 @@ class ParticlePpe {
 
   PpeOptions opt_;
   double dt_ = 0.0;
+  bool porous_ = false;                     // the last assemble() had a porous medium
+  std::vector<double> vol_, c_, gc_;        // bulk volume, c and grad c (x, z) per particle
   double rho_hat0_ = 0.0, rho_hat0_h_ = -1.0;  // kernel density of a full lattice, for the h it was made for
   // Per particle: div r, kernel density, correction-matrix sums (xx, xz, zz), velocity-gradient sums
   // (xx, xz, zx, zz), the wall rows' weight and right-hand side, D, the diagonals.

@@ -1,7 +1,7 @@
 // The particle pressure Poisson equation of the incompressible scheme (isph/particle_ppe.hpp):
 // its sources against the analytic divergence of a smooth velocity field, its Laplacians against the
 // analytic Laplacian, the two solver libraries on one system, the hydrostatic pressure of a tank at
-// rest from a single solve, and the refusal of porous cases.
+// rest and of still water over a porous bed from a single solve, and the refusal of open channels.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -15,6 +15,7 @@
 #include "isph/particle_ppe.hpp"
 #include "isph/sparse_solve.hpp"
 #include "sim/state.hpp"
+#include "sim/turbulent_stress.hpp"
 
 namespace {
 
@@ -69,7 +70,7 @@ double divergence_error(const gs::SimState& s, bool higher_order) {
   gs::isph::PpeOptions o;
   o.higher_order_source = higher_order;
   gs::isph::ParticlePpe ppe(o);
-  ppe.assemble(s, us, ws, 1e-3);  // the source does not depend on the Laplacian options
+  ppe.assemble(s, us, ws, {}, 1e-3);  // the source does not depend on the Laplacian options
   double e2 = 0.0, d2 = 0.0;
   for (std::size_t i = 0; i < ps.size(); ++i) {
     if (!interior(s, i)) continue;
@@ -110,7 +111,7 @@ double laplacian_error(const gs::SimState& s, bool higher_order, bool linear) {
   o.higher_order_laplacian = higher_order;
   o.linear_laplacian = linear;
   gs::isph::ParticlePpe ppe(o);
-  ppe.assemble(s, zero, zero, 1e-3);
+  ppe.assemble(s, zero, zero, {}, 1e-3);
   ppe.laplacian(s, f, out);
   double e2 = 0.0, d2 = 0.0;
   for (std::size_t i = 0; i < ps.size(); ++i) {
@@ -169,7 +170,7 @@ TEST(ParticlePpe, TankAtRestGivesHydrostaticPressureInOneSolve) {
   const double dt = 1e-3;
   std::vector<double> us(ps.size(), dt * s.fluid.gx), ws(ps.size(), dt * s.fluid.gz);
   gs::isph::ParticlePpe ppe;
-  const auto& sys = ppe.assemble(s, us, ws, dt);
+  const auto& sys = ppe.assemble(s, us, ws, {}, dt);
   std::vector<double> x(sys.n, 0.0), p(ps.size());
   auto solver = gs::isph::make_sparse_solver("cholmod");
   const auto report = solver->solve(sys, x);
@@ -207,7 +208,7 @@ TEST(ParticlePpe, TankAtRestGivesHydrostaticPressureInOneSolve) {
   gs::isph::PpeOptions plain;
   plain.linear_laplacian = false;
   gs::isph::ParticlePpe uncorrected(plain);
-  const auto& sys2 = uncorrected.assemble(s, us, ws, dt);
+  const auto& sys2 = uncorrected.assemble(s, us, ws, {}, dt);
   std::vector<double> x2(sys2.n, 0.0), p2(ps.size());
   solver->solve(sys2, x2);
   uncorrected.scatter(x2, p2);
@@ -242,7 +243,7 @@ TEST(ParticlePpe, SolversGiveTheSamePressure) {
     gs::isph::PpeOptions o;
     o.higher_order_source = o.higher_order_laplacian = o.error_compensation = higher;
     gs::isph::ParticlePpe ppe(o);
-    const auto& sys = ppe.assemble(s, us, ws, dt);
+    const auto& sys = ppe.assemble(s, us, ws, {}, dt);
     std::vector<double> a(sys.n, 0.0), b(sys.n, 0.0);
     const auto ra = gs::isph::make_sparse_solver("cholmod")->solve(sys, a);
     const auto rb = gs::isph::make_sparse_solver("petsc")->solve(sys, b);
@@ -260,13 +261,71 @@ TEST(ParticlePpe, SolversGiveTheSamePressure) {
   }
 }
 
-TEST(ParticlePpe, RefusedForPorousCases) {
+// Still water over bed B1 (cases/b1_q90_uniform.toml without its slope, l0 = 10 mm): porosity from
+// 0.21 in the bed to 1, per-particle smoothing lengths, Ergun's drag. With u^n = 0 the predicted
+// velocity is dt g / (1 + dt K); the hydrostatic field must solve div(c grad p) = (rho0 / dt) div(phi u*)
+// and its correction must leave the water at rest.
+TEST(ParticlePpe, StillWaterOverAPorousBedStaysAtRest) {
+  const auto c = gs::config::CaseFile::load(
+      std::string(GRAVELSPH_SOURCE_DIR) + "/cases/b1_q90_uniform.toml", gs::case_schema(),
+      {"numerics.scheme=\"isph\"", "numerics.particle_spacing=0.01", "isph.pressure_equation=\"particle\"",
+       "fluid.bed_slope=0"});
+  gs::CaseSetup setup = gs::set_up(c);
+  gs::SimState& s = *setup.state;
+  s.neighbours.build(s.particles, s.domain);
+  auto& ps = s.particles;
+  std::vector<double> drag;
+  gs::update_porosity_and_drag(s, drag);
+  const double dt = 1e-4, g = 9.81;
+  std::vector<double> us(ps.size()), ws(ps.size());
+  double phi_min = 1.0;
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    const bool fluid = ps.kind[i] == gs::Kind::Fluid;
+    const double d = fluid ? 1.0 + dt * drag[i] : 1.0;
+    us[i] = dt * s.fluid.gx / d;
+    ws[i] = dt * s.fluid.gz / d;
+    if (fluid) phi_min = std::min(phi_min, ps.phi[i]);
+  }
+  gs::isph::ParticlePpe ppe;
+  const auto& sys = ppe.assemble(s, us, ws, drag, dt);
+  std::vector<double> x(sys.n, 0.0), p(ps.size());
+  const auto report = gs::isph::make_sparse_solver("cholmod")->solve(sys, x);
+  ppe.scatter(x, p);
+  double zs = 0.0;
+  std::size_t ns = 0;
+  for (std::size_t i = 0; i < ps.size(); ++i)
+    if (ppe.on_surface(i)) {
+      zs += ps.z[i];
+      ++ns;
+    }
+  zs /= static_cast<double>(ns);
+  std::vector<double> gx(ps.size()), gz(ps.size());
+  ppe.gradient(s, p, gx, gz);
+  double worst = 0.0, speed = 0.0;
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    if (ps.kind[i] != gs::Kind::Fluid) continue;
+    worst = std::max(worst, std::abs(p[i] - rho0 * g * (zs - ps.z[i])) / (rho0 * g * zs));
+    const double k = dt / (rho0 * (1.0 + dt * drag[i]));
+    speed = std::max(speed, std::hypot(us[i] - k * gx[i], ws[i] - k * gz[i]));
+  }
+  std::printf("still water over bed B1, one solve: porosity down to %.3f, %zu surface particles at z_s = %.4f m, "
+              "%zu plain rows, residual %.1e; largest |p - rho g (z_s - z)| / (rho g z_s) %.1e, largest speed after "
+              "the correction %.1e m/s (dt |g| = %.1e)\n",
+              phi_min, ns, zs, ppe.plain_rows(), report.residual, worst, speed, dt * g);
+  ASSERT_LT(phi_min, 0.3);  // the bed is in the system
+  EXPECT_EQ(ppe.plain_rows(), 0u);
+  EXPECT_LT(report.residual, 1e-9);
+  EXPECT_LT(worst, 1e-8);
+  EXPECT_LT(speed, 1e-8 * dt * g);
+}
+
+TEST(ParticlePpe, RefusedForOpenChannels) {
   try {
-    const auto c = gs::config::CaseFile::load(std::string(GRAVELSPH_SOURCE_DIR) + "/cases/porous_box.toml",
+    const auto c = gs::config::CaseFile::load(std::string(GRAVELSPH_SOURCE_DIR) + "/cases/b1_q90.toml",
                                               gs::case_schema(),
                                               {"numerics.scheme=\"isph\"", "isph.pressure_equation=\"particle\""});
     gs::set_up(c);
-    FAIL() << "a porous case with the particle PPE must be refused";
+    FAIL() << "an open channel (porous inflow, imaginary-wall outflow) with the particle PPE must be refused";
   } catch (const std::exception& e) {
     EXPECT_NE(std::string(e.what()).find("isph.pressure_equation"), std::string::npos) << e.what();
   }

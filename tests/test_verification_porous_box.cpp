@@ -1,6 +1,10 @@
 // Flow through a porous box (cases/porous_box.toml): periodic in x, driven along x, the steady
 // velocity away from the walls against Ergun's balance f = (K_v + K_d u) u (Eq. 4), which the
 // semi-implicit drag must reach although its relaxation time 1/K ~ 0.2 s spans only ~15 steps here.
+// The paper's weakly compressible scheme, and the incompressible one with its particle pressure
+// equation, whose operator div(phi / (1 + dt K) grad p) carries the drag (issue 6). Its time step is
+// capped at 0.01 s (dt K ~ 0.05), as the first-order drag would otherwise lag the start-up (by 11 % at
+// the force limit's dt ~ 0.1 s).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -27,13 +31,12 @@ double start_up(double kv, double kd, double f, double t) {
   return u;
 }
 
-const Result& result() {
-  static const Result r = [] {
+Result run(const std::vector<std::string>& overrides, const char* name) {
     Result out;
     const double phi = 0.25, d = 0.02, nu = 1e-6, f = 0.026487;
     const double kv = 150.0 * (1 - phi) * (1 - phi) / (phi * phi) * nu / (d * d), kd = 1.75 * (1 - phi) / (phi * d);
     out.u_ergun = (-kv + std::sqrt(kv * kv + 4 * kd * f)) / (2 * kd);
-    gs::testing::run_case("porous_box.toml", {}, [&](const gs::SimState& s) {
+    gs::testing::run_case("porous_box.toml", overrides, [&](const gs::SimState& s) {
       double sum = 0.0;
       int count = 0;
       for (std::size_t i = 0; i < s.particles.size(); ++i) {
@@ -48,11 +51,21 @@ const Result& result() {
         out.worst_transient = std::max(out.worst_transient, std::abs(out.u_mid / start_up(kv, kd, f, s.time) - 1.0));
     });
     std::printf(
-        "porous box: u = %.6g m/s in the middle half, Ergun %.6g m/s (%+.3f %%), |w| max %.3g m/s, "
+        "porous box, %s: u = %.6g m/s in the middle half, Ergun %.6g m/s (%+.3f %%), |w| max %.3g m/s, "
         "start-up within %.2f %% of the ODE\n",
-        out.u_mid, out.u_ergun, 100 * (out.u_mid / out.u_ergun - 1), out.w_max, 100 * out.worst_transient);
+        name, out.u_mid, out.u_ergun, 100 * (out.u_mid / out.u_ergun - 1), out.w_max, 100 * out.worst_transient);
     return out;
-  }();
+}
+
+const Result& result() {
+  static const Result r = run({}, "wcsph");
+  return r;
+}
+
+const Result& particle_ppe() {
+  static const Result r =
+      run({"numerics.scheme=\"isph\"", "isph.pressure_equation=\"particle\"", "numerics.max_time_step=0.01"},
+          "isph, particle pressure equation, dt <= 0.01 s");
   return r;
 }
 
@@ -67,3 +80,12 @@ TEST(VerificationPorousBox, FlowStaysParallel) { EXPECT_LT(result().w_max, 0.01 
 // The start-up from rest follows du/dt = f - (K_v + K_d u) u: the semi-implicit drag is accurate in
 // time, not only at steady state (dt K ~ 0.08 here).
 TEST(VerificationPorousBox, StartUpFollowsTheDragOde) { EXPECT_LT(result().worst_transient, 0.02); }
+
+TEST(VerificationPorousBox, ParticlePressureEquationReachesErgunWithinOnePercent) {
+  EXPECT_NEAR(particle_ppe().u_mid / particle_ppe().u_ergun, 1.0, 0.01);
+  EXPECT_LT(particle_ppe().w_max, 0.01 * particle_ppe().u_ergun);
+}
+
+TEST(VerificationPorousBox, ParticlePressureEquationStartUpFollowsTheDragOde) {
+  EXPECT_LT(particle_ppe().worst_transient, 0.02);
+}

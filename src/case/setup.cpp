@@ -70,11 +70,10 @@ void check_consistency(const config::CaseFile& c) {
     errors.push_back(
         c.locate("wcsph.hydrostatic_split", "is on: give wcsph.hydrostatic_split_level, the level z_s in m"));
   if (c.string("numerics.scheme") == "isph" && c.string("isph.pressure_equation") == "particle" &&
-      (type == "uniform_channel" || type == "open_channel" || type == "porous_box"))
+      type == "open_channel")
     errors.push_back(c.locate("isph.pressure_equation",
-                              fmt::format("\"particle\" supports clear water only, and geometry.type = \"{}\" has a "
-                                          "porous bed (porosity below 1, drag, inflow or outflow): use \"mesh\"",
-                                          type)));
+                              "\"particle\" does not support the porous inflow and the imaginary-wall outflow of "
+                              "geometry.type = \"open_channel\": use \"mesh\""));
   const auto layers = c.integer("geometry.wall_layers");
   // A wall particle and a fluid particle of smoothing length h_f reach each other within h + h_f.
   const double support = h * (1.0 + largest_smoothing_scale(c));
