@@ -43,15 +43,15 @@ struct LaplacianWeight {
   }
 };
 
-// Sweep 1: position divergence, kernel density, correction matrix, the gradient of the superficial
-// velocity phi u* and of the coefficient c, the wall rows' weights, and the number of matrix entries of
-// every row. A wall shows a fluid neighbour a the superficial velocity c_a u*_w of a wall at rest
+// Sweep 1: position divergence, kernel density, correction matrix, the gradient of the predicted
+// velocity u* and of the drag factor k = 1 / (1 + dt K), the wall rows' weights, and the number of
+// matrix entries of every row. A wall shows a fluid neighbour a the velocity k_a u*_w of a wall at rest
 // (u*_w = dt g), so that it adds nothing to a's divergence in still water.
 struct Geometry {
   static constexpr bool needs_W = true;
   const ParticleSet& ps;
   const double *us, *ws;
-  const double *vol, *c;
+  const double *vol, *k;  // k null: no drag (clear water)
   double rho0, gx, gz;
   double *div_r, *rho_hat, *m, *g, *gc, *wsum, *wrhs;
   int* count;
@@ -79,11 +79,17 @@ struct Geometry {
     m[3 * b] += va * mxx;
     m[3 * b + 1] += va * mxz;
     m[3 * b + 2] += va * mzz;
-    const double ca = c ? c[a] : 1.0, cb = c ? c[b] : 1.0;
-    const double phi_a = fa ? ps.phi[a] : cb, phi_b = fb ? ps.phi[b] : ca;
-    const double du = F * (phi_b * us[b] - phi_a * us[a]), dw = F * (phi_b * ws[b] - phi_a * ws[a]);
-    if (c && fa && fb) {
-      const double dc = F * (cb - ca);
+    double du, dw;
+    if (!k) {
+      du = F * (us[b] - us[a]);
+      dw = F * (ws[b] - ws[a]);
+    } else {
+      const double sa = fa ? 1.0 : k[b], sb = fb ? 1.0 : k[a];  // a wall at rest, seen from the fluid side
+      du = F * (sb * us[b] - sa * us[a]);
+      dw = F * (sb * ws[b] - sa * ws[a]);
+    }
+    if (k && fa && fb) {
+      const double dc = F * (k[b] - k[a]);
       acc.gcx += vb * dc * dx;
       acc.gcz += vb * dc * dz;
       gc[2 * b] += va * dc * dx;
@@ -119,7 +125,7 @@ struct Geometry {
     g[4 * a + 1] += acc.gxz;
     g[4 * a + 2] += acc.gzx;
     g[4 * a + 3] += acc.gzz;
-    if (c) {
+    if (k) {
       gc[2 * a] += acc.gcx;
       gc[2 * a + 1] += acc.gcz;
     }
@@ -357,7 +363,6 @@ void zero(V& v, std::size_t n) {
   v.assign(n, typename V::value_type{});
 }
 
-
 }  // namespace
 
 const SparseSystem& ParticlePpe::assemble(const SimState& s, std::span<const double> us, std::span<const double> ws,
@@ -365,18 +370,26 @@ const SparseSystem& ParticlePpe::assemble(const SimState& s, std::span<const dou
   const ParticleSet& ps = s.particles;
   const std::size_t n = ps.size();
   const double rho0 = s.fluid.rho0, inv_rho0 = 1.0 / rho0, h = s.discretisation.h, l0 = s.discretisation.l0;
-  // Bulk volumes m / (rho0 phi) (walls m / rho0), and the operator's coefficient c = phi / (1 + dt K).
+  // Bulk volumes m / (rho0 phi) (walls m / rho0); in a porous medium the drag factor k = 1 / (1 + dt K),
+  // the operator's coefficient c = phi k, and grad phi from the porosity profile.
   porous_ = s.porous.has_value();
   zero(vol_, n);
+  zero(k_, porous_ ? n : 0);
   zero(c_, porous_ ? n : 0);
   zero(gc_, porous_ ? 2 * n : 0);
+  zero(grad_phi_, porous_ ? 2 * n : 0);
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     const bool fluid = ps.kind[i] == Kind::Fluid;
     vol_[i] = fluid ? ps.m[i] * inv_rho0 / ps.phi[i] : ps.m[i] * inv_rho0;
-    if (porous_) c_[i] = fluid ? ps.phi[i] / (1.0 + dt * (drag.empty() ? 0.0 : drag[i])) : 1.0;
+    if (!porous_ || !fluid) continue;
+    k_[i] = 1.0 / (1.0 + dt * (drag.empty() ? 0.0 : drag[i]));
+    c_[i] = ps.phi[i] * k_[i];
+    const auto gp = s.porous->porosity_gradient(ps.x[i], ps.z[i]);
+    grad_phi_[2 * i] = gp[0];
+    grad_phi_[2 * i + 1] = gp[1];
   }
-  const double* c = porous_ ? c_.data() : nullptr;
+  const double* k = porous_ ? k_.data() : nullptr;
   if (rho_hat0_h_ != h) {  // the kernel density of a full square lattice of spacing l0
     rho_hat0_ = 0.0;
     with_kernel(s.discretisation.kernel, h, [&](const auto& k) {
@@ -396,11 +409,10 @@ const SparseSystem& ParticlePpe::assemble(const SimState& s, std::span<const dou
 
   // 1. Geometry and the divergence's parts.
   {
-    Geometry geo{ps,         us.data(),  ws.data(),     vol_.data(),    c,         rho0,
-                 s.fluid.gx, s.fluid.gz, div_r_.data(), rho_hat_.data(), m_.data(), g_.data(),
-                 gc_.data(), wsum_.data(), wrhs_.data(), count_.data()};
-    with_kernel(s.discretisation.kernel, h,
-                [&](const auto& k) { for_each_pair(s.neighbours, ps, s.domain, k, geo); });
+    Geometry geo{ps,         us.data(),    ws.data(),     vol_.data(),     k,         rho0,
+                 s.fluid.gx, s.fluid.gz,   div_r_.data(), rho_hat_.data(), m_.data(), g_.data(),
+                 gc_.data(), wsum_.data(), wrhs_.data(),  count_.data()};
+    with_kernel(s.discretisation.kernel, h, [&](const auto& k) { for_each_pair(s.neighbours, ps, s.domain, k, geo); });
   }
   const double w0 = with_kernel(s.discretisation.kernel, h, [](const auto& k) { return k.W(0.0); });
   const double* scale = scale_of(s);
@@ -421,11 +433,20 @@ const SparseSystem& ParticlePpe::assemble(const SimState& s, std::span<const dou
     const double* G = &g_[4 * i];
     div_u_[i] = opt_.higher_order_source ? L[0] * G[0] + L[1] * G[1] + L[2] * G[2] + L[3] * G[3] : G[0] + G[3];
     surface_[i] = fluid && div_r_[i] < opt_.surface_threshold;
-    if (porous_ && opt_.higher_order_source) {  // grad c in the divergence's form
+    if (porous_ && fluid) {
+      // div(phi u*) = phi div u* + u* . grad phi, and grad c = phi grad k + k grad phi, each with the
+      // divergence's gradient form and the profile's grad phi: a flow along the layers sees no
+      // porosity gradient however its particles are arranged.
+      const double* gp = &grad_phi_[2 * i];
+      div_u_[i] = ps.phi[i] * div_u_[i] + us[i] * gp[0] + ws[i] * gp[1];
       double* gc = &gc_[2 * i];
-      const double x = gc[0], z = gc[1];
-      gc[0] = L[0] * x + L[1] * z;
-      gc[1] = L[2] * x + L[3] * z;
+      double x = gc[0], z = gc[1];
+      if (opt_.higher_order_source) {
+        x = L[0] * gc[0] + L[1] * gc[1];
+        z = L[2] * gc[0] + L[3] * gc[1];
+      }
+      gc[0] = ps.phi[i] * x + k_[i] * gp[0];
+      gc[1] = ps.phi[i] * z + k_[i] * gp[1];
     }
   }
 
@@ -562,7 +583,7 @@ void ParticlePpe::pin_floating_groups() {
       queue_.push_back(static_cast<int>(r));
     }
   pinned_ = 0;
-  for (std::size_t start = 0;; ) {
+  for (std::size_t start = 0;;) {
     for (std::size_t q = 0; q < queue_.size(); ++q) {
       const int r = queue_[q];
       for (int k = sys.row_begin[r]; k < sys.row_begin[r + 1]; ++k)
@@ -644,8 +665,9 @@ void ParticlePpe::laplacian(const SimState& s, std::span<const double> f, std::s
   const double h = s.discretisation.h;
   with_kernel(s.discretisation.kernel, h, [&](const auto& k) {
     using K = std::decay_t<decltype(k)>;
-    LaplacianOf<K> lap{s.particles, {k, opt_.higher_order_laplacian, 0.01 * h * h, scale_of(s)}, f.data(), vol_.data(),
-                       out.data(), opt_.linear_laplacian && e_.size() >= 2 * s.particles.size() ? e_.data() : nullptr,
+    LaplacianOf<K> lap{s.particles, {k, opt_.higher_order_laplacian, 0.01 * h * h, scale_of(s)},
+                       f.data(),    vol_.data(),
+                       out.data(),  opt_.linear_laplacian && e_.size() >= 2 * s.particles.size() ? e_.data() : nullptr,
                        inv_.data()};
     for_each_pair(s.neighbours, s.particles, s.domain, k, lap);
   });
@@ -653,7 +675,9 @@ void ParticlePpe::laplacian(const SimState& s, std::span<const double> f, std::s
 
 std::size_t ParticlePpe::bytes() const {
   std::size_t b = 0;
-  for (const auto* v : {&vol_, &c_, &gc_, &div_r_, &rho_hat_, &m_, &g_, &wsum_, &wrhs_, &div_u_, &diag_, &diag_plain_, &inv_, &e_, &slot_value_, &slot_plain_, &wall_c_, &wall_nx_, &wall_nz_})
+  for (const auto* v : {&vol_, &k_, &c_,          &gc_,         &grad_phi_, &div_r_,   &rho_hat_,
+                        &m_,   &g_, &wsum_,       &wrhs_,       &div_u_,    &diag_,    &diag_plain_,
+                        &inv_, &e_, &slot_value_, &slot_plain_, &wall_c_,   &wall_nx_, &wall_nz_})
     b += v->capacity() * sizeof(double);
   for (const auto* v : {&count_, &unknown_, &cursor_, &rows_, &slot_column_, &slot_begin_})
     b += v->capacity() * sizeof(int);

@@ -17,9 +17,10 @@
 // up), so that still water has D = 0 and the hydrostatic field solves the system.
 // Volumes are bulk volumes V_b = m_b / (rho0 phi_b) (walls m_b / rho0); a pair's kernel has the mean of
 // the two smoothing lengths (scaled with porosity in a bed).
-// Divergence D_a (grad_a W_ab = F_ab r_ab; q = phi u*, a wall showing a the q = c_a dt g of a wall at
-// rest, so that still water has D = 0 in the bed as well):
-//   standard:     sum_b V_b (q_b - q_a) . grad_a W_ab (Cummins & Rudman 1999; Shao & Lo's
+// Divergence D_a (grad_a W_ab = F_ab r_ab); in a porous medium phi_a div(u*)_a + u*_a . grad phi_a with
+// grad phi from the porosity profile, and a wall shows a the velocity k_a dt g (k = 1 / (1 + dt K)) of a
+// wall at rest, so that still water has D = 0 in the bed as well:
+//   standard:     sum_b V_b (u*_b - u*_a) . grad_a W_ab (Cummins & Rudman 1999; Shao & Lo's
 //                 density-invariant source with rho* from the discrete continuity equation);
 //   higher_order: -(1/rho) D rho_a/Dt, the kernel-exact rate of the kernel density, with the corrected
 //                 gradient L_a grad_a W_ab, L_a = (sum_b V_b r_ba (x) grad_a W_ab)^-1 (after Khayyer &
@@ -87,7 +88,7 @@ class ParticlePpe {
   void laplacian(const SimState& s, std::span<const double> f, std::span<double> out) const;
 
   // Of the last assemble(), per particle:
-  [[nodiscard]] std::span<const double> divergence() const { return div_u_; }   // D_a, without ECS
+  [[nodiscard]] std::span<const double> divergence() const { return div_u_; }  // D_a, without ECS
   [[nodiscard]] std::span<const double> position_divergence() const { return div_r_; }
   [[nodiscard]] std::span<const double> kernel_density() const { return rho_hat_; }
   [[nodiscard]] bool on_surface(std::size_t i) const { return unknown_[i] < 0 && surface_[i]; }
@@ -104,8 +105,9 @@ class ParticlePpe {
 
   PpeOptions opt_;
   double dt_ = 0.0;
-  bool porous_ = false;                     // the last assemble() had a porous medium
-  std::vector<double> vol_, c_, gc_;        // bulk volume, c and grad c (x, z) per particle
+  bool porous_ = false;  // the last assemble() had a porous medium
+  // Per particle: bulk volume, drag factor k, c = phi k, grad c and grad phi (x, z).
+  std::vector<double> vol_, k_, c_, gc_, grad_phi_;
   double rho_hat0_ = 0.0, rho_hat0_h_ = -1.0;  // kernel density of a full lattice, for the h it was made for
   // Per particle: div r, kernel density, correction-matrix sums (xx, xz, zz), velocity-gradient sums
   // (xx, xz, zx, zz), the wall rows' weight and right-hand side, D, the diagonals.

@@ -130,9 +130,10 @@ TEST(ParticlePpe, LaplaciansOfSmoothFieldAgainstAnalytic) {
     const gs::SimState s = block(jitter);
     const double standard = laplacian_error(s, false, false), higher = laplacian_error(s, true, false);
     const double standard_lin = laplacian_error(s, false, true), higher_lin = laplacian_error(s, true, true);
-    std::printf("Laplacian of a smooth field, jitter %.1f l0: RMS error standard %.3e, higher-order %.3e; corrected "
-                "for linear fields: standard %.3e, higher-order %.3e\n",
-                jitter, standard, higher, standard_lin, higher_lin);
+    std::printf(
+        "Laplacian of a smooth field, jitter %.1f l0: RMS error standard %.3e, higher-order %.3e; corrected "
+        "for linear fields: standard %.3e, higher-order %.3e\n",
+        jitter, standard, higher, standard_lin, higher_lin);
     // Measured: on the lattice the standard form is the closer (2.5 % against 3.5 %); on disordered
     // particles both lose consistency, the higher-order one less (33 % against 48 %, 58 % against 96 %).
     if (jitter == 0.0) {
@@ -152,8 +153,8 @@ gs::CaseSetup still_water(const std::vector<std::string>& extra = {}) {
   std::vector<std::string> o{"numerics.scheme=\"isph\"", "numerics.particle_spacing=0.01",
                              "isph.pressure_equation=\"particle\""};
   o.insert(o.end(), extra.begin(), extra.end());
-  const auto c = gs::config::CaseFile::load(std::string(GRAVELSPH_SOURCE_DIR) + "/cases/still_water.toml",
-                                            gs::case_schema(), o);
+  const auto c =
+      gs::config::CaseFile::load(std::string(GRAVELSPH_SOURCE_DIR) + "/cases/still_water.toml", gs::case_schema(), o);
   gs::CaseSetup setup = gs::set_up(c);
   setup.state->neighbours.build(setup.state->particles, setup.state->domain);
   return setup;
@@ -196,9 +197,10 @@ TEST(ParticlePpe, TankAtRestGivesHydrostaticPressureInOneSolve) {
     if (zs - ps.z[i] > 1.5 * l0) worst = std::max(worst, std::abs(p[i] / hydro - 1.0));
   }
   const double rms = std::sqrt(sum2 / nf) / (rho0 * g * zs);
-  std::printf("tank at rest, one solve: %zu surface particles at z_s = %.4f m (top row %.4f m), residual %.1e, "
-              "RMS of p - rho g (z_s - z) over rho g z_s %.2e, worst below 1.5 l0 %.2e\n",
-              ns, zs, top, report.residual, rms, worst);
+  std::printf(
+      "tank at rest, one solve: %zu surface particles at z_s = %.4f m (top row %.4f m), residual %.1e, "
+      "RMS of p - rho g (z_s - z) over rho g z_s %.2e, worst below 1.5 l0 %.2e\n",
+      ns, zs, top, report.residual, rms, worst);
   EXPECT_NEAR(zs, top, 1e-9);  // the top row, and only it, is the surface
   EXPECT_LT(report.residual, 1e-9);
   // Exact with the Laplacian corrected for linear fields (the default); without it the second row is
@@ -252,9 +254,10 @@ TEST(ParticlePpe, SolversGiveTheSamePressure) {
       diff = std::max(diff, std::abs(a[r] - b[r]));
       pmax = std::max(pmax, std::abs(a[r]));
     }
-    std::printf("%s operators, %d unknowns: UMFPACK residual %.1e, PETSc residual %.1e in %d iterations, largest "
-                "difference %.2e of %.3g Pa\n",
-                higher ? "higher-order" : "standard", sys.n, ra.residual, rb.residual, rb.iterations, diff, pmax);
+    std::printf(
+        "%s operators, %d unknowns: UMFPACK residual %.1e, PETSc residual %.1e in %d iterations, largest "
+        "difference %.2e of %.3g Pa\n",
+        higher ? "higher-order" : "standard", sys.n, ra.residual, rb.residual, rb.iterations, diff, pmax);
     EXPECT_LT(ra.residual, 1e-10);
     EXPECT_LT(rb.residual, 1e-9);
     EXPECT_LT(diff, 1e-7 * pmax);
@@ -266,10 +269,10 @@ TEST(ParticlePpe, SolversGiveTheSamePressure) {
 // velocity is dt g / (1 + dt K); the hydrostatic field must solve div(c grad p) = (rho0 / dt) div(phi u*)
 // and its correction must leave the water at rest.
 TEST(ParticlePpe, StillWaterOverAPorousBedStaysAtRest) {
-  const auto c = gs::config::CaseFile::load(
-      std::string(GRAVELSPH_SOURCE_DIR) + "/cases/b1_q90_uniform.toml", gs::case_schema(),
-      {"numerics.scheme=\"isph\"", "numerics.particle_spacing=0.01", "isph.pressure_equation=\"particle\"",
-       "fluid.bed_slope=0"});
+  const auto c =
+      gs::config::CaseFile::load(std::string(GRAVELSPH_SOURCE_DIR) + "/cases/b1_q90_uniform.toml", gs::case_schema(),
+                                 {"numerics.scheme=\"isph\"", "numerics.particle_spacing=0.01",
+                                  "isph.pressure_equation=\"particle\"", "fluid.bed_slope=0"});
   gs::CaseSetup setup = gs::set_up(c);
   gs::SimState& s = *setup.state;
   s.neighbours.build(s.particles, s.domain);
@@ -308,10 +311,11 @@ TEST(ParticlePpe, StillWaterOverAPorousBedStaysAtRest) {
     const double k = dt / (rho0 * (1.0 + dt * drag[i]));
     speed = std::max(speed, std::hypot(us[i] - k * gx[i], ws[i] - k * gz[i]));
   }
-  std::printf("still water over bed B1, one solve: porosity down to %.3f, %zu surface particles at z_s = %.4f m, "
-              "%zu plain rows, residual %.1e; largest |p - rho g (z_s - z)| / (rho g z_s) %.1e, largest speed after "
-              "the correction %.1e m/s (dt |g| = %.1e)\n",
-              phi_min, ns, zs, ppe.plain_rows(), report.residual, worst, speed, dt * g);
+  std::printf(
+      "still water over bed B1, one solve: porosity down to %.3f, %zu surface particles at z_s = %.4f m, "
+      "%zu plain rows, residual %.1e; largest |p - rho g (z_s - z)| / (rho g z_s) %.1e, largest speed after "
+      "the correction %.1e m/s (dt |g| = %.1e)\n",
+      phi_min, ns, zs, ppe.plain_rows(), report.residual, worst, speed, dt * g);
   ASSERT_LT(phi_min, 0.3);  // the bed is in the system
   EXPECT_EQ(ppe.plain_rows(), 0u);
   EXPECT_LT(report.residual, 1e-9);
@@ -321,9 +325,9 @@ TEST(ParticlePpe, StillWaterOverAPorousBedStaysAtRest) {
 
 TEST(ParticlePpe, RefusedForOpenChannels) {
   try {
-    const auto c = gs::config::CaseFile::load(std::string(GRAVELSPH_SOURCE_DIR) + "/cases/b1_q90.toml",
-                                              gs::case_schema(),
-                                              {"numerics.scheme=\"isph\"", "isph.pressure_equation=\"particle\""});
+    const auto c =
+        gs::config::CaseFile::load(std::string(GRAVELSPH_SOURCE_DIR) + "/cases/b1_q90.toml", gs::case_schema(),
+                                   {"numerics.scheme=\"isph\"", "isph.pressure_equation=\"particle\""});
     gs::set_up(c);
     FAIL() << "an open channel (porous inflow, imaginary-wall outflow) with the particle PPE must be refused";
   } catch (const std::exception& e) {

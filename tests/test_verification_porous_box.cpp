@@ -32,29 +32,29 @@ double start_up(double kv, double kd, double f, double t) {
 }
 
 Result run(const std::vector<std::string>& overrides, const char* name) {
-    Result out;
-    const double phi = 0.25, d = 0.02, nu = 1e-6, f = 0.026487;
-    const double kv = 150.0 * (1 - phi) * (1 - phi) / (phi * phi) * nu / (d * d), kd = 1.75 * (1 - phi) / (phi * d);
-    out.u_ergun = (-kv + std::sqrt(kv * kv + 4 * kd * f)) / (2 * kd);
-    gs::testing::run_case("porous_box.toml", overrides, [&](const gs::SimState& s) {
-      double sum = 0.0;
-      int count = 0;
-      for (std::size_t i = 0; i < s.particles.size(); ++i) {
-        if (s.particles.kind[i] != gs::Kind::Fluid) continue;
-        out.w_max = std::max(out.w_max, std::abs(s.particles.w[i]));
-        if (s.particles.z[i] < 0.05 || s.particles.z[i] > 0.15) continue;
-        sum += s.particles.u[i];
-        ++count;
-      }
-      out.u_mid = sum / count;
-      if (s.time > 0.0 && s.time <= 0.5)
-        out.worst_transient = std::max(out.worst_transient, std::abs(out.u_mid / start_up(kv, kd, f, s.time) - 1.0));
-    });
-    std::printf(
-        "porous box, %s: u = %.6g m/s in the middle half, Ergun %.6g m/s (%+.3f %%), |w| max %.3g m/s, "
-        "start-up within %.2f %% of the ODE\n",
-        name, out.u_mid, out.u_ergun, 100 * (out.u_mid / out.u_ergun - 1), out.w_max, 100 * out.worst_transient);
-    return out;
+  Result out;
+  const double phi = 0.25, d = 0.02, nu = 1e-6, f = 0.026487;
+  const double kv = 150.0 * (1 - phi) * (1 - phi) / (phi * phi) * nu / (d * d), kd = 1.75 * (1 - phi) / (phi * d);
+  out.u_ergun = (-kv + std::sqrt(kv * kv + 4 * kd * f)) / (2 * kd);
+  gs::testing::run_case("porous_box.toml", overrides, [&](const gs::SimState& s) {
+    double sum = 0.0;
+    int count = 0;
+    for (std::size_t i = 0; i < s.particles.size(); ++i) {
+      if (s.particles.kind[i] != gs::Kind::Fluid) continue;
+      out.w_max = std::max(out.w_max, std::abs(s.particles.w[i]));
+      if (s.particles.z[i] < 0.05 || s.particles.z[i] > 0.15) continue;
+      sum += s.particles.u[i];
+      ++count;
+    }
+    out.u_mid = sum / count;
+    if (s.time > 0.0 && s.time <= 0.5)
+      out.worst_transient = std::max(out.worst_transient, std::abs(out.u_mid / start_up(kv, kd, f, s.time) - 1.0));
+  });
+  std::printf(
+      "porous box, %s: u = %.6g m/s in the middle half, Ergun %.6g m/s (%+.3f %%), |w| max %.3g m/s, "
+      "start-up within %.2f %% of the ODE\n",
+      name, out.u_mid, out.u_ergun, 100 * (out.u_mid / out.u_ergun - 1), out.w_max, 100 * out.worst_transient);
+  return out;
 }
 
 const Result& result() {

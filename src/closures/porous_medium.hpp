@@ -4,6 +4,7 @@
 // (Ergun's drag everywhere). A layered bed fed by the porous inflow (Section 4.1) also has its inflow
 // zone: porosity phi_in up to X_1, a linear transition into the bed's profile from X_1 to X_2, and
 // Ergun's coefficients (c1, c2) everywhere upstream of X_2 (the modified ranges of Eq. 6).
+#include <array>
 #include <optional>
 
 #include "closures/drag.hpp"
@@ -35,11 +36,19 @@ class PorousMedium {
     const double s = (x - inflow_->x1) / (inflow_->x2 - inflow_->x1);
     return inflow_->phi_in + s * (porosity(z) - inflow_->phi_in);
   }
+  // grad phi = (d phi/dx, d phi/dz) at (x, z), of the functions above.
+  [[nodiscard]] std::array<double, 2> porosity_gradient(double x, double z) const {
+    const double slope = profile_ ? profile_->slope(z) : 0.0;
+    if (!inflow_ || x >= inflow_->x2) return {0.0, slope};
+    if (x <= inflow_->x1) return {0.0, 0.0};
+    const double w = inflow_->x2 - inflow_->x1, s = (x - inflow_->x1) / w;
+    return {(porosity(z) - inflow_->phi_in) / w, s * slope};
+  }
   // K_v and K_d of Eq. (6) at (x, z) for porosity phi: form drag alone in the roughness layer
   // (downstream of X_2 when there is an inflow zone).
   [[nodiscard]] DragLaw::Coefficients drag(double x, double z, double phi) const {
-    const bool roughness = profile_ && z > profile_->layers().z_t && z <= profile_->layers().z_c &&
-                           (!inflow_ || x >= inflow_->x2);
+    const bool roughness =
+        profile_ && z > profile_->layers().z_t && z <= profile_->layers().z_c && (!inflow_ || x >= inflow_->x2);
     return drag_.coefficients(phi, roughness);
   }
   [[nodiscard]] const DragLaw& drag_law() const { return drag_; }
