@@ -6,6 +6,7 @@
 #include "closures/drag.hpp"
 #include "closures/mixing_length.hpp"
 #include "closures/porosity_profile.hpp"
+#include "closures/porous_medium.hpp"
 #include "closures/turbulence.hpp"
 
 namespace {
@@ -66,6 +67,28 @@ TEST(PorosityProfile, InterfaceLayerIsHalfTheRoughnessLayer) {
 TEST(PorosityProfile, InterfaceLayerOutsideTheRoughnessLayerIsAnError) {
   EXPECT_THROW(gs::PorosityProfile(b1(0.045)), std::invalid_argument);  // z_m - Delta_s/4 < z_t
   EXPECT_THROW(gs::PorosityProfile(b1(0.080)), std::invalid_argument);
+}
+
+// The porosity gradient that the particle pressure equation uses, against central differences of the
+// porosity itself: through the bed's profile and across the inflow zone's transition X_1 to X_2.
+TEST(PorousMedium, PorosityGradientMatchesDifferencesOfThePorosity) {
+  gs::PorousMedium bed = gs::PorousMedium::layered(gs::PorosityProfile(b1(0.0621)), gs::DragLaw{}, true);
+  bed.set_inflow_zone({0.2, 0.5, 0.75});
+  const double e = 1e-6;
+  int checked = 0;
+  for (const double x : {0.1, 0.3, 0.45, 0.8})
+    for (double z = 0.0; z < 0.12; z += 0.0037) {
+      const auto g = bed.porosity_gradient(x, z);
+      const double gx = (bed.porosity(x + e, z) - bed.porosity(x - e, z)) / (2 * e);
+      const double gz = (bed.porosity(x, z + e) - bed.porosity(x, z - e)) / (2 * e);
+      EXPECT_NEAR(g[0], gx, 1e-6) << "x = " << x << ", z = " << z;
+      EXPECT_NEAR(g[1], gz, 1e-6 * std::max(1.0, std::abs(gz))) << "x = " << x << ", z = " << z;
+      checked += std::abs(gz) > 1.0;  // inside the roughness layer
+    }
+  EXPECT_GT(checked, 10);
+  const auto uniform = gs::PorousMedium::uniform(0.25, gs::DragLaw{}).porosity_gradient(0.1, 0.05);
+  EXPECT_EQ(uniform[0], 0.0);
+  EXPECT_EQ(uniform[1], 0.0);
 }
 
 TEST(Drag, ErgunInTheBed) {
