@@ -167,7 +167,6 @@ struct LaplacianMoment {
 struct Coefficient {
   const double* c = nullptr;   // per particle
   const double* gc = nullptr;  // grad c per particle (x, z), in the divergence's gradient form
-  [[nodiscard]] double at(std::uint32_t i) const { return c ? c[i] : 1.0; }
   // The plain pair weight's coefficient: the harmonic mean of the two, or the fluid's own beside a wall.
   [[nodiscard]] double mean(std::uint32_t a, std::uint32_t b, bool fa, bool fb) const {
     if (!c) return 1.0;
@@ -389,7 +388,7 @@ const SparseSystem& ParticlePpe::assemble(const SimState& s, std::span<const dou
     grad_phi_[2 * i] = gp[0];
     grad_phi_[2 * i + 1] = gp[1];
   }
-  const double* k = porous_ ? k_.data() : nullptr;
+  const double* drag_factor = porous_ ? k_.data() : nullptr;
   if (rho_hat0_h_ != h) {  // the kernel density of a full square lattice of spacing l0
     rho_hat0_ = 0.0;
     with_kernel(s.discretisation.kernel, h, [&](const auto& k) {
@@ -409,8 +408,8 @@ const SparseSystem& ParticlePpe::assemble(const SimState& s, std::span<const dou
 
   // 1. Geometry and the divergence's parts.
   {
-    Geometry geo{ps,         us.data(),    ws.data(),     vol_.data(),     k,         rho0,
-                 s.fluid.gx, s.fluid.gz,   div_r_.data(), rho_hat_.data(), m_.data(), g_.data(),
+    Geometry geo{ps,         us.data(),    ws.data(),     vol_.data(),     drag_factor, rho0,
+                 s.fluid.gx, s.fluid.gz,   div_r_.data(), rho_hat_.data(), m_.data(),   g_.data(),
                  gc_.data(), wsum_.data(), wrhs_.data(),  count_.data()};
     with_kernel(s.discretisation.kernel, h, [&](const auto& k) { for_each_pair(s.neighbours, ps, s.domain, k, geo); });
   }
