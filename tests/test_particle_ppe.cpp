@@ -323,6 +323,58 @@ TEST(ParticlePpe, StillWaterOverAPorousBedStaysAtRest) {
   EXPECT_LT(speed, 1e-8 * dt * g);
 }
 
+// A uniform flow along the layers of bed B1, on rows shifted against each other as a shear flow leaves
+// them: the divergence of phi u must vanish in the porosity transition however the rows sit. (The flux
+// form sum_b V_b (phi_b u_b - phi_a u_a) . grad W gives (phi_b - phi_a) U / l0 there.)
+TEST(ParticlePpe, UniformFlowAlongTheLayersHasNoDivergenceOnShiftedRows) {
+  const auto c = gs::config::CaseFile::load(
+      std::string(GRAVELSPH_SOURCE_DIR) + "/cases/b1_q90_uniform.toml", gs::case_schema(),
+      {"numerics.scheme=\"isph\"", "numerics.particle_spacing=0.01", "isph.pressure_equation=\"particle\""});
+  gs::CaseSetup setup = gs::set_up(c);
+  gs::SimState& s = *setup.state;
+  auto& ps = s.particles;
+  Jitter rnd;
+  std::vector<double> row_z, row_shift;
+  for (std::size_t i = 0; i < ps.size(); ++i) {  // one random shift per row of fluid particles
+    if (ps.kind[i] != gs::Kind::Fluid) continue;
+    std::size_t r = 0;
+    while (r < row_z.size() && std::abs(row_z[r] - ps.z[i]) > 1e-9) ++r;
+    if (r == row_z.size()) {
+      row_z.push_back(ps.z[i]);
+      row_shift.push_back(0.5 * (rnd() + 1.0) * 0.02);
+    }
+    ps.x[i] = s.domain.wrap_x(ps.x[i] + row_shift[r]);
+  }
+  s.neighbours.build(s.particles, s.domain);
+  std::vector<double> drag;
+  gs::update_porosity_and_drag(s, drag);
+  const double U = 0.3, dt = 1e-3;
+  std::vector<double> us(ps.size()), ws(ps.size(), 0.0);
+  for (std::size_t i = 0; i < ps.size(); ++i) us[i] = ps.kind[i] == gs::Kind::Fluid ? U : 0.0;
+  for (const bool higher : {false, true}) {
+    gs::isph::PpeOptions o;
+    o.higher_order_source = higher;
+    gs::isph::ParticlePpe ppe(o);
+    ppe.assemble(s, us, ws, drag, dt);
+    double worst = 0.0, phi_lo = 1.0, phi_hi = 0.0;
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < ps.size(); ++i) {
+      // out of the bottom wall's reach (bed particles reach 2 x 2.13 h) and below the surface
+      if (ps.kind[i] != gs::Kind::Fluid || ps.z[i] < 0.04 || ps.z[i] > 0.17) continue;
+      worst = std::max(worst, std::abs(ppe.divergence()[i]));
+      phi_lo = std::min(phi_lo, ps.phi[i]);
+      phi_hi = std::max(phi_hi, ps.phi[i]);
+      ++n;
+    }
+    std::printf(
+        "uniform flow of %.1f m/s along bed B1 on shifted rows, %s source: %zu particles with porosity "
+        "%.2f to %.2f, largest |D| %.1e 1/s (U / l0 = %.0f 1/s)\n",
+        U, higher ? "higher-order" : "standard", n, phi_lo, phi_hi, worst, U / 0.01);
+    ASSERT_LT(phi_lo, 0.4);  // the transition is in the check
+    EXPECT_LT(worst, 1e-10 * U / 0.01);
+  }
+}
+
 TEST(ParticlePpe, RefusedForOpenChannels) {
   try {
     const auto c =
