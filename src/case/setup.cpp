@@ -323,6 +323,11 @@ CaseSetup set_up(const config::CaseFile& c) {
       s.warnings.push_back(
           "with WCSPH the free flow of a uniform channel runs slower than the column model's (9 % of the surface "
           "velocity at l0 = 5 mm, 18 % at 10 mm; docs/verification.md); the isph scheme follows it within 2 to 6 %");
+    if (c.string("numerics.scheme") == "isph" && c.string("isph.pressure_equation") == "particle")
+      s.warnings.push_back(
+          "the particle pressure equation does not yet hold a flow over the bed's porosity transition: the uniform "
+          "channel over B1 collapses after about 6 s at l0 = 7.5 mm (docs/model-choices.md, \"Known weakness\"); "
+          "isph.pressure_equation = \"mesh\" runs it");
   }
   s.scheme = make_scheme(c, layout.reference_speed);
   s.end_time = c.real("numerics.end_time");
@@ -342,7 +347,7 @@ CaseSetup set_up(const config::CaseFile& c) {
     if (c.string("numerics.scheme") == "isph" && c.real("isph.mesh_headroom") < 0.05)
       s.warnings.push_back(
           "isph.mesh_headroom is under 0.05 m: the surface rises over the inflow zone, and where it reaches the "
-          "top of the mesh the projection goes unstable (the bed files set 0.1 m)");
+          "top of the mesh the projection goes unstable (the bed files set 0.25 m)");
     add_open_boundaries(c, open_channel_spec(c, *bed), *open, *s.state);
     s.observers.push_back(open_channel_observer(*s.state, *open));
   }
