@@ -138,3 +138,19 @@ TEST(CaseSetup, StandingWaveAmplitudeAndTankHeightAreChecked) {
   ASSERT_EQ(shallow.size(), 1u);
   EXPECT_EQ(shallow[0].key, "geometry.mean_depth");
 }
+
+// The particle pressure equation over a bed runs, but set-up says that its flow over the porosity
+// transition does not hold yet (docs/model-choices.md); the mesh equation gets no such warning.
+TEST(CaseSetup, ParticlePressureEquationOverABedIsWarnedAbout) {
+  auto warnings_of = [](const char* equation) {
+    const auto c =
+        gs::config::CaseFile::load(std::string(GRAVELSPH_SOURCE_DIR) + "/cases/b1_q90_uniform.toml", gs::case_schema(),
+                                   {"numerics.scheme=\"isph\"", "numerics.particle_spacing=0.02",
+                                    std::string("isph.pressure_equation=\"") + equation + "\""});
+    return gs::set_up(c).warnings;
+  };
+  bool warned = false;
+  for (const auto& w : warnings_of("particle")) warned = warned || w.find("porosity transition") != std::string::npos;
+  EXPECT_TRUE(warned);
+  for (const auto& w : warnings_of("mesh")) EXPECT_EQ(w.find("porosity transition"), std::string::npos) << w;
+}
