@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace gs::io {
@@ -14,29 +15,44 @@ std::string clock_text(double seconds) {
 }
 }  // namespace
 
-Progress::Progress(double t_end, bool terminal, double log_every_seconds)
+Progress::Progress(double t_end, bool terminal, double log_every_seconds, double window)
     : t_end_(t_end),
       terminal_(terminal),
       every_(terminal ? 0.5 : log_every_seconds),
+      window_(window),
       start_(clock::now()),
       last_(start_) {}
+
+std::string Progress::line(double t, std::uint64_t steps, double particle_steps, double wall) {
+  if (t_start_ < 0) t_start_ = t;
+  // The reference: the oldest sample inside the window; the latest one if all are older (after a
+  // pause); the start of this process before the first.
+  Sample ref{0.0, t_start_, 0.0};
+  for (std::size_t k = 0; k < count_; ++k) {
+    ref = samples_[(next_ + samples_.size() - count_ + k) % samples_.size()];
+    if (wall - ref.wall <= window_) break;
+  }
+  samples_[next_] = {wall, t, particle_steps};
+  next_ = (next_ + 1) % samples_.size();
+  count_ = std::min(count_ + 1, samples_.size());
+  const double span = wall - ref.wall, advanced = t - ref.t;
+  const double rate = span > 0 ? (particle_steps - ref.particle_steps) / span : NAN;
+  const double left = span > 0 && advanced > 0 ? (t_end_ - t) * span / advanced : NAN;
+  return fmt::format("t = {:.4f} s ({:5.1f} %)  step {}  {:.3g} M particle-steps/s  elapsed {}  left {}", t,
+                     100.0 * std::min(1.0, t / t_end_), steps, rate / 1e6, clock_text(wall), clock_text(left));
+}
 
 void Progress::update(double t, std::uint64_t steps, double particle_steps) {
   const auto now = clock::now();
   if (t_start_ < 0) t_start_ = t;
   if (std::chrono::duration<double>(now - last_).count() < every_) return;
   last_ = now;
-  const double wall = std::chrono::duration<double>(now - start_).count();
-  const double done = (t - t_start_) / std::max(1e-300, t_end_ - t_start_);
-  const double left = done > 0 ? wall * (1.0 - done) / done : NAN;
-  const std::string line = fmt::format(
-      "t = {:.4f} s ({:5.1f} %)  step {}  {:.3g} M particle-steps/s  elapsed {}  left {}", t,
-      100.0 * std::min(1.0, t / t_end_), steps, particle_steps / wall / 1e6, clock_text(wall), clock_text(left));
+  const std::string text = line(t, steps, particle_steps, std::chrono::duration<double>(now - start_).count());
   if (terminal_) {
-    std::fprintf(stderr, "\r%s\033[K", line.c_str());
+    std::fprintf(stderr, "\r%s\033[K", text.c_str());
     drawn_ = true;
   } else {
-    std::fprintf(stderr, "%s\n", line.c_str());
+    std::fprintf(stderr, "%s\n", text.c_str());
   }
   std::fflush(stderr);
 }
