@@ -79,15 +79,9 @@ struct Geometry {
     m[3 * b] += va * mxx;
     m[3 * b + 1] += va * mxz;
     m[3 * b + 2] += va * mzz;
-    double du, dw;
-    if (!k) {
-      du = F * (us[b] - us[a]);
-      dw = F * (ws[b] - ws[a]);
-    } else {
-      const double sa = fa ? 1.0 : k[b], sb = fb ? 1.0 : k[a];  // a wall at rest, seen from the fluid side
-      du = F * (sb * us[b] - sa * us[a]);
-      dw = F * (sb * ws[b] - sa * ws[a]);
-    }
+    // A wall at rest, seen from the fluid side (1 * u is exact, so clear water keeps its sums).
+    const double sa = fa || !k ? 1.0 : k[b], sb = fb || !k ? 1.0 : k[a];
+    const double du = F * (sb * us[b] - sa * us[a]), dw = F * (sb * ws[b] - sa * ws[a]);
     if (k && fa && fb) {
       const double dc = F * (k[b] - k[a]);
       acc.gcx += vb * dc * dx;
@@ -163,16 +157,19 @@ struct LaplacianMoment {
   }
 };
 
-// The coefficients of div(c grad p) at particle i (c = phi / (1 + dt K); null: clear water, c = 1).
+// The coefficient of div(c grad p) at fluid particle i, c = phi k with the drag factor k = 1 / (1 + dt K)
+// (k null: clear water, c = 1).
 struct Coefficient {
-  const double* c = nullptr;   // per particle
+  const double* phi = nullptr;
+  const double* k = nullptr;
   const double* gc = nullptr;  // grad c per particle (x, z), in the divergence's gradient form
+  [[nodiscard]] double at(std::uint32_t i) const { return phi[i] * k[i]; }
   // The plain pair weight's coefficient: the harmonic mean of the two, or the fluid's own beside a wall.
   [[nodiscard]] double mean(std::uint32_t a, std::uint32_t b, bool fa, bool fb) const {
-    if (!c) return 1.0;
-    if (!fa) return c[b];
-    if (!fb) return c[a];
-    return 2.0 * c[a] * c[b] / (c[a] + c[b]);
+    if (!k) return 1.0;
+    if (!fa) return at(b);
+    if (!fb) return at(a);
+    return 2.0 * at(a) * at(b) / (at(a) + at(b));
   }
 };
 
@@ -186,9 +183,9 @@ inline double corrected_weight(double v, double k, const double* e_all, const do
   const double* L = L_all + 4 * i;
   const double gx = sign * pr.F * pr.dx, gz = sign * pr.F * pr.dz;
   const double lx = L[0] * gx + L[1] * gz, lz = L[2] * gx + L[3] * gz;
-  if (!cf.c) return v * (k - (e[0] * lx + e[1] * lz));
+  if (!cf.k) return v * (k - (e[0] * lx + e[1] * lz));
   const double* gc = cf.gc + 2 * i;
-  return v * (cf.c[i] * (k - (e[0] * lx + e[1] * lz)) + gc[0] * lx + gc[1] * lz);
+  return v * (cf.at(i) * (k - (e[0] * lx + e[1] * lz)) + gc[0] * lx + gc[1] * lz);
 }
 
 // Sweep 2: the matrix entries, into each row's slots.
@@ -369,24 +366,16 @@ const SparseSystem& ParticlePpe::assemble(const SimState& s, std::span<const dou
   const ParticleSet& ps = s.particles;
   const std::size_t n = ps.size();
   const double rho0 = s.fluid.rho0, inv_rho0 = 1.0 / rho0, h = s.discretisation.h, l0 = s.discretisation.l0;
-  // Bulk volumes m / (rho0 phi) (walls m / rho0); in a porous medium the drag factor k = 1 / (1 + dt K),
-  // the operator's coefficient c = phi k, and grad phi from the porosity profile.
+  // Bulk volumes m / (rho0 phi) (walls m / rho0); in a porous medium the drag factor k = 1 / (1 + dt K).
   porous_ = s.porous.has_value();
   zero(vol_, n);
   zero(k_, porous_ ? n : 0);
-  zero(c_, porous_ ? n : 0);
   zero(gc_, porous_ ? 2 * n : 0);
-  zero(grad_phi_, porous_ ? 2 * n : 0);
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     const bool fluid = ps.kind[i] == Kind::Fluid;
     vol_[i] = fluid ? ps.m[i] * inv_rho0 / ps.phi[i] : ps.m[i] * inv_rho0;
-    if (!porous_ || !fluid) continue;
-    k_[i] = 1.0 / (1.0 + dt * (drag.empty() ? 0.0 : drag[i]));
-    c_[i] = ps.phi[i] * k_[i];
-    const auto gp = s.porous->porosity_gradient(ps.x[i], ps.z[i]);
-    grad_phi_[2 * i] = gp[0];
-    grad_phi_[2 * i + 1] = gp[1];
+    if (porous_ && fluid) k_[i] = 1.0 / (1.0 + dt * (drag.empty() ? 0.0 : drag[i]));
   }
   const double* drag_factor = porous_ ? k_.data() : nullptr;
   if (rho_hat0_h_ != h) {  // the kernel density of a full square lattice of spacing l0
@@ -436,7 +425,7 @@ const SparseSystem& ParticlePpe::assemble(const SimState& s, std::span<const dou
       // div(phi u*) = phi div u* + u* . grad phi, and grad c = phi grad k + k grad phi, each with the
       // divergence's gradient form and the profile's grad phi: a flow along the layers sees no
       // porosity gradient however its particles are arranged.
-      const double* gp = &grad_phi_[2 * i];
+      const auto gp = s.porous->porosity_gradient(ps.x[i], ps.z[i]);
       div_u_[i] = ps.phi[i] * div_u_[i] + us[i] * gp[0] + ws[i] * gp[1];
       double* gc = &gc_[2 * i];
       double x = gc[0], z = gc[1];
@@ -504,7 +493,7 @@ const SparseSystem& ParticlePpe::build(const SimState& s) {
     Matrix<K> mat{ps,
                   {k, opt_.higher_order_laplacian, 0.01 * h * h, scale_of(s)},
                   vol_.data(),
-                  {porous_ ? c_.data() : nullptr, porous_ ? gc_.data() : nullptr},
+                  {ps.phi.data(), porous_ ? k_.data() : nullptr, gc_.data()},
                   unknown_.data(),
                   surface_.data(),
                   wsum_.data(),
@@ -674,9 +663,8 @@ void ParticlePpe::laplacian(const SimState& s, std::span<const double> f, std::s
 
 std::size_t ParticlePpe::bytes() const {
   std::size_t b = 0;
-  for (const auto* v : {&vol_, &k_, &c_,          &gc_,         &grad_phi_, &div_r_,   &rho_hat_,
-                        &m_,   &g_, &wsum_,       &wrhs_,       &div_u_,    &diag_,    &diag_plain_,
-                        &inv_, &e_, &slot_value_, &slot_plain_, &wall_c_,   &wall_nx_, &wall_nz_})
+  for (const auto* v : {&vol_, &k_, &gc_, &div_r_, &rho_hat_, &m_, &g_, &wsum_, &wrhs_, &div_u_, &diag_, &diag_plain_,
+                        &inv_, &e_, &slot_value_, &slot_plain_, &wall_c_, &wall_nx_, &wall_nz_})
     b += v->capacity() * sizeof(double);
   for (const auto* v : {&count_, &unknown_, &cursor_, &rows_, &slot_column_, &slot_begin_})
     b += v->capacity() * sizeof(int);

@@ -106,8 +106,8 @@ class ParticlePpe {
   PpeOptions opt_;
   double dt_ = 0.0;
   bool porous_ = false;  // the last assemble() had a porous medium
-  // Per particle: bulk volume, drag factor k, c = phi k, grad c and grad phi (x, z).
-  std::vector<double> vol_, k_, c_, gc_, grad_phi_;
+  // Per particle: bulk volume, drag factor k and grad c (x, z), c = phi k.
+  std::vector<double> vol_, k_, gc_;
   double rho_hat0_ = 0.0, rho_hat0_h_ = -1.0;  // kernel density of a full lattice, for the h it was made for
   // Per particle: div r, kernel density, correction-matrix sums (xx, xz, zz), velocity-gradient sums
   // (xx, xz, zx, zz), the wall rows' weight and right-hand side, D, the diagonals.

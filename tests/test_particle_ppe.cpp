@@ -160,6 +160,15 @@ gs::CaseSetup still_water(const std::vector<std::string>& extra = {}) {
   return setup;
 }
 
+// The uniform channel over bed B1 (cases/b1_q90_uniform.toml) at l0 = 10 mm, with the particle PPE.
+gs::CaseSetup over_bed_b1(const std::vector<std::string>& extra = {}) {
+  std::vector<std::string> o{"numerics.scheme=\"isph\"", "numerics.particle_spacing=0.01",
+                             "isph.pressure_equation=\"particle\""};
+  o.insert(o.end(), extra.begin(), extra.end());
+  return gs::set_up(gs::config::CaseFile::load(std::string(GRAVELSPH_SOURCE_DIR) + "/cases/b1_q90_uniform.toml",
+                                               gs::case_schema(), o));
+}
+
 }  // namespace
 
 // A tank at rest: every particle's predicted velocity is dt g, so D = 0 and the walls alone set the
@@ -265,15 +274,11 @@ TEST(ParticlePpe, SolversGiveTheSamePressure) {
 }
 
 // Still water over bed B1 (cases/b1_q90_uniform.toml without its slope, l0 = 10 mm): porosity from
-// 0.21 in the bed to 1, per-particle smoothing lengths, Ergun's drag. With u^n = 0 the predicted
+// 0.22 in the bed to 1, per-particle smoothing lengths, Ergun's drag. With u^n = 0 the predicted
 // velocity is dt g / (1 + dt K); the hydrostatic field must solve div(c grad p) = (rho0 / dt) div(phi u*)
 // and its correction must leave the water at rest.
 TEST(ParticlePpe, StillWaterOverAPorousBedStaysAtRest) {
-  const auto c =
-      gs::config::CaseFile::load(std::string(GRAVELSPH_SOURCE_DIR) + "/cases/b1_q90_uniform.toml", gs::case_schema(),
-                                 {"numerics.scheme=\"isph\"", "numerics.particle_spacing=0.01",
-                                  "isph.pressure_equation=\"particle\"", "fluid.bed_slope=0"});
-  gs::CaseSetup setup = gs::set_up(c);
+  gs::CaseSetup setup = over_bed_b1({"fluid.bed_slope=0"});
   gs::SimState& s = *setup.state;
   s.neighbours.build(s.particles, s.domain);
   auto& ps = s.particles;
@@ -327,10 +332,7 @@ TEST(ParticlePpe, StillWaterOverAPorousBedStaysAtRest) {
 // them: the divergence of phi u must vanish in the porosity transition however the rows sit. (The flux
 // form sum_b V_b (phi_b u_b - phi_a u_a) . grad W gives (phi_b - phi_a) U / l0 there.)
 TEST(ParticlePpe, UniformFlowAlongTheLayersHasNoDivergenceOnShiftedRows) {
-  const auto c = gs::config::CaseFile::load(
-      std::string(GRAVELSPH_SOURCE_DIR) + "/cases/b1_q90_uniform.toml", gs::case_schema(),
-      {"numerics.scheme=\"isph\"", "numerics.particle_spacing=0.01", "isph.pressure_equation=\"particle\""});
-  gs::CaseSetup setup = gs::set_up(c);
+  gs::CaseSetup setup = over_bed_b1();
   gs::SimState& s = *setup.state;
   auto& ps = s.particles;
   Jitter rnd;
