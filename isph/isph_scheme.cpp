@@ -20,9 +20,6 @@ void IsphScheme::initialise(SimState& state) {
   // An incompressible fluid keeps its reference density.
   std::fill(ps.rho.begin(), ps.rho.end(), state.fluid.rho0);
   if (params_.pressure_equation == "particle") {
-    if (state.fixes.find<PorousInflow>() || state.fixes.find<ImaginaryWallOutflow>())
-      throw std::invalid_argument(
-          "isph.pressure_equation = \"particle\" does not support the porous inflow or the imaginary-wall outflow");
     ppe_ = std::make_unique<ParticlePpe>(params_.ppe);
     sparse_solver_ = make_sparse_solver(params_.linear_solver, params_.petsc_options);
     return;  // no mesh
@@ -217,14 +214,15 @@ void IsphScheme::project_on_particles(SimState& state, double dt, StepInfo& info
       ws_[i] = dt * state.fluid.gz;
     }
   // The source sees u* less (1 - feedback) u^n: the divergence this step's forces add, and the given
-  // fraction of what the last correction left (docs/model-choices.md).
+  // fraction of what the last correction left (docs/model-choices.md). Inflow dummies are fluid to it
+  // (u* = u^n = their prescribed velocity).
   const double beta = params_.ppe_divergence_feedback;
   if (beta < 1.0) {
     src_u_.resize(n);
     src_w_.resize(n);
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
-      const bool fluid = ps.kind[i] == Kind::Fluid;
+      const bool fluid = fluid_like(ps.kind[i]);
       src_u_[i] = us_[i] - (fluid ? (1.0 - beta) * ps.u[i] : 0.0);
       src_w_[i] = ws_[i] - (fluid ? (1.0 - beta) * ps.w[i] : 0.0);
     }
@@ -235,7 +233,7 @@ void IsphScheme::project_on_particles(SimState& state, double dt, StepInfo& info
   ppe_->gather(ps.p, unknowns_);
   last_solve_ = sparse_solver_->solve(system, unknowns_);
   times_.mark(Phase::PressureSolve);
-  ppe_->scatter(unknowns_, ps.p);
+  ppe_->scatter(state, unknowns_, ps.p);
   ppe_->gradient(state, ps.p, ax_, az_);  // the forces are spent: their arrays take the gradient
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
@@ -250,7 +248,7 @@ void IsphScheme::project_on_particles(SimState& state, double dt, StepInfo& info
   bool finite = true;
 #pragma omp parallel for schedule(static) reduction(max : speed2, moved2) reduction(&& : finite)
   for (std::size_t i = 0; i < n; ++i) {
-    if (ps.kind[i] != Kind::Fluid) continue;
+    if (!fluid_like(ps.kind[i])) continue;  // dummies move with their prescribed velocity
     const double dx = dt * ps.u[i], dz = dt * ps.w[i];
     ps.x[i] = state.domain.wrap_x(ps.x[i] + dx);
     ps.z[i] = state.domain.wrap_z(ps.z[i] + dz);

@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <type_traits>
 
+#include "boundaries/imaginary_wall.hpp"
 #include "equations/pair_loop.hpp"
 
 namespace gs::isph {
@@ -34,7 +35,10 @@ struct LaplacianWeight {
   double eta2;
   const double* scale = nullptr;
   [[nodiscard]] double operator()(const Pair& pr) const {
-    const double sab = scale ? 0.5 * (scale[pr.a] + scale[pr.b]) : 1.0;
+    return at_scale(scale ? 0.5 * (scale[pr.a] + scale[pr.b]) : 1.0, pr);
+  }
+  // With the pair's smoothing scale s_ab given (an imaginary neighbour).
+  [[nodiscard]] double at_scale(double sab, const Pair& pr) const {
     if (higher_order) {
       if (!scale) return 0.5 * (second_derivative(kernel, std::sqrt(pr.r2)) - pr.F);
       return 0.5 * (second_derivative(Kernel(kernel.h * sab, kernel.inv_h / sab), std::sqrt(pr.r2)) - pr.F);
@@ -43,16 +47,34 @@ struct LaplacianWeight {
   }
 };
 
+// The imaginary particles of the outflow wall (Section 4.2) within reach of fluid particle a, as a
+// Dirichlet boundary: fn(pr, P_o, s_ab) with pr.a = pr.b = a, r_ab = r_a - r_o, and F and W of the
+// pair's kernel (the mean of a's smoothing scale and the imaginary particles' 1). Their volume is l0^2.
+template <class Kernel, class Fn>
+void for_each_imaginary_neighbour(const ImaginaryWallOutflow& wall, const SimState& s, const Kernel& kernel,
+                                  const double* scale, std::uint32_t a, Fn&& fn) {
+  const double sab = scale ? 0.5 * (scale[a] + 1.0) : 1.0;
+  const Kernel k = scale ? Kernel(kernel.h * sab, kernel.inv_h / sab) : kernel;
+  const double x = s.particles.x[a], z = s.particles.z[a];
+  if (wall.spec().x_out - x >= k.support()) return;
+  const double rho_g = s.fluid.rho0 * std::abs(s.fluid.gz);
+  wall.for_each_imaginary(x, z, k.support(), [&](double dx, double dz, double z_o) {
+    const double r2 = dx * dx + dz * dz, r = std::sqrt(r2);
+    fn(Pair{a, a, dx, dz, r2, k.F(r), k.W(r)}, wall.pressure(rho_g, z_o), sab);
+  });
+}
+
 // Sweep 1: position divergence, kernel density, correction matrix, the gradient of the predicted
 // velocity u* and of the drag factor k = 1 / (1 + dt K), the wall rows' weights, and the number of
 // matrix entries of every row. A wall shows a fluid neighbour a the velocity k_a u*_w of a wall at rest
-// (u*_w = dt g), so that it adds nothing to a's divergence in still water.
+// (u*_w = dt g), so that it adds nothing to a's divergence in still water; an inflow dummy, which its
+// hydrostatic pressure holds up as well, shows its prescribed velocity plus k_a dt g.
 struct Geometry {
   static constexpr bool needs_W = true;
   const ParticleSet& ps;
   const double *us, *ws;
   const double *vol, *k;  // k null: no drag (clear water)
-  double rho0, gx, gz;
+  double rho0, gx, gz, dt;
   double *div_r, *rho_hat, *m, *g, *gc, *wsum, *wrhs;
   int* count;
   struct Acc {
@@ -79,9 +101,8 @@ struct Geometry {
     m[3 * b] += va * mxx;
     m[3 * b + 1] += va * mxz;
     m[3 * b + 2] += va * mzz;
-    // A wall at rest, seen from the fluid side (1 * u is exact, so clear water keeps its sums).
-    const double sa = fa || !k ? 1.0 : k[b], sb = fb || !k ? 1.0 : k[a];
-    const double du = F * (sb * us[b] - sa * us[a]), dw = F * (sb * ws[b] - sa * ws[a]);
+    // A wall at rest or a dummy, seen from the fluid side (1 * u is exact, so clear water keeps its sums).
+    const double du = F * (seen_u(b, a, fb) - seen_u(a, b, fa)), dw = F * (seen_w(b, a, fb) - seen_w(a, b, fa));
     if (k && fa && fb) {
       const double dc = F * (k[b] - k[a]);
       acc.gcx += vb * dc * dx;
@@ -126,6 +147,17 @@ struct Geometry {
     wsum[a] += acc.wsum;
     wrhs[a] += acc.wrhs;
     count[a] += acc.count;
+  }
+  // The predicted velocity of particle j as fluid particle i sees it.
+  [[nodiscard]] double seen_u(std::uint32_t j, std::uint32_t i, bool fluid_j) const {
+    if (fluid_j) return us[j];
+    const double ki = k ? k[i] : 1.0;
+    return ps.kind[j] == Kind::Inflow ? us[j] + ki * dt * gx : ki * us[j];
+  }
+  [[nodiscard]] double seen_w(std::uint32_t j, std::uint32_t i, bool fluid_j) const {
+    if (fluid_j) return ws[j];
+    const double ki = k ? k[i] : 1.0;
+    return ps.kind[j] == Kind::Inflow ? ws[j] + ki * dt * gz : ki * ws[j];
   }
 };
 
@@ -188,7 +220,8 @@ inline double corrected_weight(double v, double k, const double* e_all, const do
   return v * (cf.at(i) * (k - (e[0] * lx + e[1] * lz)) + gc[0] * lx + gc[1] * lz);
 }
 
-// Sweep 2: the matrix entries, into each row's slots.
+// Sweep 2: the matrix entries, into each row's slots. An inflow dummy is a neighbour of known pressure
+// (its hydrostatic one): its weight times p goes to the row's right-hand side.
 template <class Kernel>
 struct Matrix {
   static constexpr bool needs_W = true;
@@ -208,9 +241,12 @@ struct Matrix {
   double* slot_plain;
   const double* e;  // the Laplacian's first moments (null: no linear correction)
   const double* L;  // the correction matrices
+  const double* p;  // the pressure of the dummies
+  double *known, *known_plain;
+  unsigned char* held;  // the row has a neighbour of known pressure
   struct Acc {
-    double diag = 0, plain = 0;
-    unsigned char near = 0;
+    double diag = 0, plain = 0, known = 0, known_plain = 0;
+    unsigned char near = 0, held = 0;
   };
   Acc begin(std::uint32_t) const { return {}; }
   void put(std::uint32_t row, std::uint32_t col, double v, double plain) {
@@ -234,7 +270,13 @@ struct Matrix {
                      k = corrected_weight(vol[b], kappa, e, L, cf, a, b, fa, fb, pr, 1.0);
         acc.diag += k;
         acc.plain += k0;
-        if (ub) put(a, b, -k, -k0);
+        if (ub) {
+          put(a, b, -k, -k0);
+        } else if (ps.kind[b] == Kind::Inflow) {
+          acc.known += k * p[b];
+          acc.known_plain += k0 * p[b];
+          acc.held = 1;
+        }
       } else if (ub) {
         put(a, b, -pr.W / wsum[a], -pr.W / wsum[a]);
       }
@@ -245,7 +287,13 @@ struct Matrix {
                      k = corrected_weight(vol[a], kappa, e, L, cf, b, a, fb, fa, pr, -1.0);
         diag[b] += k;
         diag_plain[b] += k0;
-        if (ua) put(b, a, -k, -k0);
+        if (ua) {
+          put(b, a, -k, -k0);
+        } else if (ps.kind[a] == Kind::Inflow) {
+          known[b] += k * p[a];
+          known_plain[b] += k0 * p[a];
+          held[b] = 1;
+        }
       } else if (ua) {
         put(b, a, -pr.W / wsum[b], -pr.W / wsum[b]);
       }
@@ -254,7 +302,10 @@ struct Matrix {
   void finish(std::uint32_t a, const Acc& acc) {
     diag[a] += acc.diag;
     diag_plain[a] += acc.plain;
+    known[a] += acc.known;
+    known_plain[a] += acc.known_plain;
     near_surface[a] |= acc.near;
+    held[a] |= acc.held;
   }
 };
 
@@ -368,13 +419,14 @@ const SparseSystem& ParticlePpe::assemble(const SimState& s, std::span<const dou
   const double rho0 = s.fluid.rho0, inv_rho0 = 1.0 / rho0, h = s.discretisation.h, l0 = s.discretisation.l0;
   // Bulk volumes m / (rho0 phi) (walls m / rho0); in a porous medium the drag factor k = 1 / (1 + dt K).
   porous_ = s.porous.has_value();
+  outflow_ = s.fixes.find<ImaginaryWallOutflow>();
   zero(vol_, n);
   zero(k_, porous_ ? n : 0);
   zero(gc_, porous_ ? 2 * n : 0);
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     const bool fluid = ps.kind[i] == Kind::Fluid;
-    vol_[i] = fluid ? ps.m[i] * inv_rho0 / ps.phi[i] : ps.m[i] * inv_rho0;
+    vol_[i] = fluid_like(ps.kind[i]) ? ps.m[i] * inv_rho0 / ps.phi[i] : ps.m[i] * inv_rho0;
     if (porous_ && fluid) k_[i] = 1.0 / (1.0 + dt * (drag.empty() ? 0.0 : drag[i]));
   }
   const double* drag_factor = porous_ ? k_.data() : nullptr;
@@ -397,13 +449,30 @@ const SparseSystem& ParticlePpe::assemble(const SimState& s, std::span<const dou
 
   // 1. Geometry and the divergence's parts.
   {
-    Geometry geo{ps,         us.data(),    ws.data(),     vol_.data(),     drag_factor, rho0,
-                 s.fluid.gx, s.fluid.gz,   div_r_.data(), rho_hat_.data(), m_.data(),   g_.data(),
-                 gc_.data(), wsum_.data(), wrhs_.data(),  count_.data()};
+    Geometry geo{ps,         us.data(),  ws.data(),    vol_.data(),   drag_factor,     rho0,
+                 s.fluid.gx, s.fluid.gz, dt,           div_r_.data(), rho_hat_.data(), m_.data(),
+                 g_.data(),  gc_.data(), wsum_.data(), wrhs_.data(),  count_.data()};
     with_kernel(s.discretisation.kernel, h, [&](const auto& k) { for_each_pair(s.neighbours, ps, s.domain, k, geo); });
   }
   const double w0 = with_kernel(s.discretisation.kernel, h, [](const auto& k) { return k.W(0.0); });
   const double* scale = scale_of(s);
+  if (outflow_) {  // the imaginary wall's particles in the kernel sums; their velocity is a's (zero gradient)
+    const double vo = outflow_->spec().spacing * outflow_->spec().spacing;
+    with_kernel(s.discretisation.kernel, h, [&](const auto& k) {
+#pragma omp parallel for schedule(static)
+      for (std::size_t i = 0; i < n; ++i) {
+        if (ps.kind[i] != Kind::Fluid) continue;
+        const auto a = static_cast<std::uint32_t>(i);
+        for_each_imaginary_neighbour(*outflow_, s, k, scale, a, [&](const Pair& pr, double, double) {
+          div_r_[i] -= vo * pr.F * pr.r2;
+          rho_hat_[i] += rho0 * vo * pr.W;
+          m_[3 * i] -= vo * pr.F * pr.dx * pr.dx;
+          m_[3 * i + 1] -= vo * pr.F * pr.dx * pr.dz;
+          m_[3 * i + 2] -= vo * pr.F * pr.dz * pr.dz;
+        });
+      }
+    });
+  }
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     rho_hat_[i] += scale ? rho0 * vol_[i] * w0 / (scale[i] * scale[i]) : ps.m[i] * w0;
@@ -444,6 +513,18 @@ const SparseSystem& ParticlePpe::assemble(const SimState& s, std::span<const dou
       using K = std::decay_t<decltype(k)>;
       LaplacianMoment<K> mom{ps, {k, opt_.higher_order_laplacian, 0.01 * h * h, scale}, vol_.data(), e_.data()};
       for_each_pair(s.neighbours, ps, s.domain, k, mom);
+      if (!outflow_) return;
+      const double vo = outflow_->spec().spacing * outflow_->spec().spacing;
+#pragma omp parallel for schedule(static)
+      for (std::size_t i = 0; i < n; ++i) {
+        if (ps.kind[i] != Kind::Fluid) continue;
+        for_each_imaginary_neighbour(*outflow_, s, k, scale, static_cast<std::uint32_t>(i),
+                                     [&](const Pair& pr, double, double sab) {
+                                       const double w = vo * mom.weight.at_scale(sab, pr);
+                                       e_[2 * i] -= w * pr.dx;
+                                       e_[2 * i + 1] -= w * pr.dz;
+                                     });
+      }
     });
   }
   dt_ = dt;
@@ -468,6 +549,9 @@ const SparseSystem& ParticlePpe::build(const SimState& s) {
   }
   std::fill(diag_.begin(), diag_.end(), 0.0);
   zero(diag_plain_, n);
+  zero(known_, n);
+  zero(known_plain_, n);
+  zero(held_, n);
   std::fill(near_surface_.begin(), near_surface_.end(), 0);
   slot_begin_.assign(n + 1, 0);
   cursor_.assign(n, 0);
@@ -505,8 +589,31 @@ const SparseSystem& ParticlePpe::build(const SimState& s) {
                   slot_value_.data(),
                   slot_plain_.data(),
                   opt_.linear_laplacian ? e_.data() : nullptr,
-                  inv_.data()};
+                  inv_.data(),
+                  ps.p.data(),
+                  known_.data(),
+                  known_plain_.data(),
+                  held_.data()};
     for_each_pair(s.neighbours, ps, s.domain, k, mat);
+    if (!outflow_) return;
+    // The imaginary wall: neighbours of known pressure P_o.
+    const double vo = outflow_->spec().spacing * outflow_->spec().spacing;
+    const double* scale = scale_of(s);
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      if (ps.kind[i] != Kind::Fluid || unknown_[i] < 0) continue;
+      const auto a = static_cast<std::uint32_t>(i);
+      for_each_imaginary_neighbour(*outflow_, s, k, scale, a, [&](const Pair& pr, double p_o, double sab) {
+        const double kappa = mat.weight.at_scale(sab, pr);
+        const double k0 = vo * mat.cf.mean(a, a, true, false) * kappa,
+                     kc = corrected_weight(vo, kappa, mat.e, mat.L, mat.cf, a, a, true, false, pr, 1.0);
+        diag_[i] += kc;
+        diag_plain_[i] += k0;
+        known_[i] += kc * p_o;
+        known_plain_[i] += k0 * p_o;
+        held_[i] = 1;
+      });
+    }
   });
 
   // 4. Compressed rows, columns ascending; the right-hand side.
@@ -548,7 +655,7 @@ const SparseSystem& ParticlePpe::build(const SimState& s) {
         const double eps = rho_hat_[i] / rho_hat0_ - 1.0;
         d += std::abs(eps) * d - std::abs(dt * d) * eps / dt;
       }
-      sys.rhs[r] = -rho0 / dt * d;  // the row is -lap p = -(rho0 / dt) D
+      sys.rhs[r] = -rho0 / dt * d + (plain ? known_plain_[i] : known_[i]);  // the row is -lap p = -(rho0 / dt) D
     } else {
       sys.rhs[r] = wrhs_[i] / wsum_[i];
     }
@@ -558,15 +665,15 @@ const SparseSystem& ParticlePpe::build(const SimState& s) {
   return sys;
 }
 
-// Groups of unknowns with no path to a free-surface particle (fluid closed in by walls, a particle
-// pushed into a wall) have only Neumann-like rows and a singular matrix: the first row of each is
-// pinned to p = 0.
+// Groups of unknowns with no path to a free-surface particle or a neighbour of known pressure (fluid
+// closed in by walls, a particle pushed into a wall) have only Neumann-like rows and a singular matrix:
+// the first row of each is pinned to p = 0.
 void ParticlePpe::pin_floating_groups() {
   SparseSystem& sys = system_;
   reached_.assign(rows_.size(), 0);
   queue_.clear();
   for (std::size_t r = 0; r < rows_.size(); ++r)
-    if (near_surface_[rows_[r]]) {
+    if (near_surface_[rows_[r]] || held_[rows_[r]]) {
       reached_[r] = 1;
       queue_.push_back(static_cast<int>(r));
     }
@@ -596,8 +703,10 @@ void ParticlePpe::gather(std::span<const double> p, std::vector<double>& x) cons
   for (std::size_t r = 0; r < rows_.size(); ++r) x[r] = p[rows_[r]];
 }
 
-void ParticlePpe::scatter(const std::vector<double>& x, std::span<double> p) const {
-  for (std::size_t i = 0; i < p.size(); ++i) p[i] = unknown_[i] >= 0 ? x[unknown_[i]] : 0.0;
+void ParticlePpe::scatter(const SimState& s, const std::vector<double>& x, std::span<double> p) const {
+  const auto& kind = s.particles.kind;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (kind[i] != Kind::Inflow) p[i] = unknown_[i] >= 0 ? x[unknown_[i]] : 0.0;
 }
 
 void ParticlePpe::gradient(const SimState& s, std::span<const double> p, std::span<double> gx,
@@ -606,8 +715,22 @@ void ParticlePpe::gradient(const SimState& s, std::span<const double> p, std::sp
   std::fill(gx.begin(), gx.begin() + static_cast<std::ptrdiff_t>(n), 0.0);
   std::fill(gz.begin(), gz.begin() + static_cast<std::ptrdiff_t>(n), 0.0);
   Gradient grad{s.particles, p.data(), vol_.data(), gx.data(), gz.data()};
-  with_kernel(s.discretisation.kernel, s.discretisation.h,
-              [&](const auto& k) { for_each_pair(s.neighbours, s.particles, s.domain, k, grad); });
+  with_kernel(s.discretisation.kernel, s.discretisation.h, [&](const auto& k) {
+    for_each_pair(s.neighbours, s.particles, s.domain, k, grad);
+    if (!outflow_) return;
+    const double vo = outflow_->spec().spacing * outflow_->spec().spacing;
+    const double* scale = scale_of(s);
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      if (s.particles.kind[i] != Kind::Fluid) continue;
+      for_each_imaginary_neighbour(*outflow_, s, k, scale, static_cast<std::uint32_t>(i),
+                                   [&](const Pair& pr, double p_o, double) {
+                                     const double f = vo * (p_o - p[i]) * pr.F;
+                                     gx[i] += f * pr.dx;
+                                     gz[i] += f * pr.dz;
+                                   });
+    }
+  });
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     const double* L = &inv_[4 * i];
@@ -663,13 +786,14 @@ void ParticlePpe::laplacian(const SimState& s, std::span<const double> f, std::s
 
 std::size_t ParticlePpe::bytes() const {
   std::size_t b = 0;
-  for (const auto* v : {&vol_, &k_, &gc_, &div_r_, &rho_hat_, &m_, &g_, &wsum_, &wrhs_, &div_u_, &diag_, &diag_plain_,
-                        &inv_, &e_, &slot_value_, &slot_plain_, &wall_c_, &wall_nx_, &wall_nz_})
+  for (const auto* v : {&vol_,  &k_,    &gc_,         &div_r_,      &rho_hat_,    &m_,       &g_,
+                        &wsum_, &wrhs_, &div_u_,      &diag_,       &diag_plain_, &known_,   &known_plain_,
+                        &inv_,  &e_,    &slot_value_, &slot_plain_, &wall_c_,     &wall_nx_, &wall_nz_})
     b += v->capacity() * sizeof(double);
   for (const auto* v : {&count_, &unknown_, &cursor_, &rows_, &slot_column_, &slot_begin_})
     b += v->capacity() * sizeof(int);
   b += system_.column.capacity() * sizeof(int) + system_.value.capacity() * sizeof(double);
-  return b + surface_.capacity() + near_surface_.capacity();
+  return b + surface_.capacity() + near_surface_.capacity() + held_.capacity();
 }
 
 }  // namespace gs::isph

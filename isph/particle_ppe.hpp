@@ -1,7 +1,7 @@
 #pragma once
 // The particle pressure Poisson equation of the incompressible scheme (isph.pressure_equation =
 // "particle"; docs/model-choices.md, "Particle pressure Poisson equation (issue 6)"), beside the mesh
-// one, in clear water and in a porous bed (no inflow or outflow yet).
+// one, in clear water and in a porous bed, with the porous inflow and the imaginary-wall outflow.
 //
 // Unknowns: the pressure of every fluid particle that is not on the free surface and of every wall
 // particle with a fluid neighbour.
@@ -15,6 +15,14 @@
 //                  at 0 pushed the fluid at the contact line down and off the wall).
 // Walls enter the divergence with the predicted velocity dt g (a wall at rest that the pressure holds
 // up), so that still water has D = 0 and the hydrostatic field solves the system.
+// Open boundaries (Sections 4.1 and 4.2) are Dirichlet data, as the mesh scheme's open cells:
+//   inflow dummies are neighbours of known (hydrostatic) pressure, with their prescribed velocity plus
+//                  the dt g that pressure holds up, and bulk volume m / (rho0 phi_in);
+//   the imaginary wall's particles (volume l0^2, porosity 1, pressure P_o = rho0 g (z_b + H_ow - z_o))
+//                  are neighbours of known pressure in the Laplacian, the correction matrix, the position
+//                  divergence and the gradient, with the velocity of the fluid particle that sees them
+//                  (a zero gradient across the outlet). Eq. (8)'s fading weight F_o belongs to the
+//                  weakly compressible force; here the wall holds the outlet's pressure as a boundary.
 // Volumes are bulk volumes V_b = m_b / (rho0 phi_b) (walls m_b / rho0); a pair's kernel has the mean of
 // the two smoothing lengths (scaled with porosity in a bed).
 // Divergence D_a (grad_a W_ab = F_ab r_ab); in a porous medium phi_a div(u*)_a + u*_a . grad phi_a with
@@ -48,6 +56,10 @@
 #include "isph/sparse_solve.hpp"
 #include "sim/state.hpp"
 
+namespace gs {
+class ImaginaryWallOutflow;
+}
+
 namespace gs::isph {
 
 struct PpeOptions {
@@ -73,9 +85,9 @@ class ParticlePpe {
   const SparseSystem& assemble(const SimState& s, std::span<const double> us, std::span<const double> ws,
                                std::span<const double> drag, double dt);
   // The unknowns of a particle pressure (the initial guess), and back: p of every particle (0 on the
-  // surface and for walls without fluid neighbours).
+  // surface and for walls without fluid neighbours); inflow dummies keep theirs.
   void gather(std::span<const double> p, std::vector<double>& x) const;
-  void scatter(const std::vector<double>& x, std::span<double> p) const;
+  void scatter(const SimState& s, const std::vector<double>& x, std::span<double> p) const;
   // The corrected pressure gradient at the fluid particles (0 elsewhere).
   void gradient(const SimState& s, std::span<const double> p, std::span<double> gx, std::span<double> gz) const;
   // A kinematic stop at the walls, as the mesh scheme's keep_out_of_walls (a free-surface particle has
@@ -113,7 +125,12 @@ class ParticlePpe {
   // (xx, xz, zx, zz), the wall rows' weight and right-hand side, D, the diagonals.
   std::vector<double> div_r_, rho_hat_, m_, g_, wsum_, wrhs_, div_u_, diag_, diag_plain_;
   std::vector<double> inv_;  // the correction matrices L_a (xx, xz, zx, zz)
-  std::vector<double> e_;    // the Laplacian's first moments (linear_laplacian)
+  // Per particle: the weights times the known pressures of its neighbours (dummies, imaginary wall),
+  // with and without the linear correction, and whether it has such a neighbour.
+  std::vector<double> known_, known_plain_;
+  std::vector<unsigned char> held_;
+  const ImaginaryWallOutflow* outflow_ = nullptr;  // of the last assemble()
+  std::vector<double> e_;                          // the Laplacian's first moments (linear_laplacian)
   std::vector<unsigned char> surface_, near_surface_;
   std::vector<int> count_, unknown_, cursor_, rows_;  // rows_: the particle of each unknown
   // Each unknown row's slots (its diagonal first), filled by the matrix sweep, then compacted.

@@ -1,7 +1,8 @@
 // The particle pressure Poisson equation of the incompressible scheme (isph/particle_ppe.hpp):
 // its sources against the analytic divergence of a smooth velocity field, its Laplacians against the
 // analytic Laplacian, the two solver libraries on one system, the hydrostatic pressure of a tank at
-// rest and of still water over a porous bed from a single solve, and the refusal of open channels.
+// rest, of still water over a porous bed and of still water between the open channel's inflow and
+// imaginary wall from a single solve.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,6 +10,7 @@
 #include <cstdio>
 #include <numbers>
 
+#include "boundaries/imaginary_wall.hpp"
 #include "case/case_schema.hpp"
 #include "case/setup.hpp"
 #include "config/case_file.hpp"
@@ -184,7 +186,7 @@ TEST(ParticlePpe, TankAtRestGivesHydrostaticPressureInOneSolve) {
   std::vector<double> x(sys.n, 0.0), p(ps.size());
   auto solver = gs::isph::make_sparse_solver("cholmod");
   const auto report = solver->solve(sys, x);
-  ppe.scatter(x, p);
+  ppe.scatter(s, x, p);
   double zs = 0.0, top = -1e9;
   std::size_t ns = 0;
   for (std::size_t i = 0; i < ps.size(); ++i)
@@ -222,7 +224,7 @@ TEST(ParticlePpe, TankAtRestGivesHydrostaticPressureInOneSolve) {
   const auto& sys2 = uncorrected.assemble(s, us, ws, {}, dt);
   std::vector<double> x2(sys2.n, 0.0), p2(ps.size());
   solver->solve(sys2, x2);
-  uncorrected.scatter(x2, p2);
+  uncorrected.scatter(s, x2, p2);
   double worst2 = 0.0;
   for (std::size_t i = 0; i < ps.size(); ++i)
     if (ps.kind[i] == gs::Kind::Fluid && zs - ps.z[i] > 0.5 * l0)
@@ -273,59 +275,125 @@ TEST(ParticlePpe, SolversGiveTheSamePressure) {
   }
 }
 
-// Still water over bed B1 (cases/b1_q90_uniform.toml without its slope, l0 = 10 mm): porosity from
-// 0.22 in the bed to 1, per-particle smoothing lengths, Ergun's drag. With u^n = 0 the predicted
-// velocity is dt g / (1 + dt K); the hydrostatic field must solve div(c grad p) = (rho0 / dt) div(phi u*)
+// One solve of still water with u^n = 0, whose predicted velocity is dt g / (1 + dt K): the hydrostatic
+// field below the surface particles' mean level z_s must solve div(c grad p) = (rho0 / dt) div(phi u*),
 // and its correction must leave the water at rest.
+struct AtRest {
+  double phi_min = 1.0, zs = 0.0, residual = 0.0;
+  std::size_t surface = 0, plain_rows = 0;
+  double worst = 0.0;  // largest |p - rho g (z_s - z)| / (rho g z_s) of a fluid particle
+  double speed = 0.0;  // largest speed after the correction
+};
+
+AtRest solve_at_rest(gs::SimState& s, double dt) {
+  auto& ps = s.particles;
+  std::vector<double> drag(ps.size(), 0.0);  // clear water: none
+  if (s.porous) gs::update_porosity_and_drag(s, drag);
+  const double g = 9.81;
+  std::vector<double> us(ps.size()), ws(ps.size());
+  AtRest r;
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    const bool fluid = ps.kind[i] == gs::Kind::Fluid, dummy = ps.kind[i] == gs::Kind::Inflow;
+    const double d = fluid ? 1.0 + dt * drag[i] : 1.0;
+    us[i] = dummy ? 0.0 : dt * s.fluid.gx / d;  // a dummy at rest; the PPE adds the dt g its pressure holds up
+    ws[i] = dummy ? 0.0 : dt * s.fluid.gz / d;
+    if (fluid) r.phi_min = std::min(r.phi_min, ps.phi[i]);
+  }
+  gs::isph::ParticlePpe ppe;
+  const auto& sys = ppe.assemble(s, us, ws, drag, dt);
+  std::vector<double> x(sys.n, 0.0), p(ps.p);
+  r.residual = gs::isph::make_sparse_solver("cholmod")->solve(sys, x).residual;
+  ppe.scatter(s, x, p);
+  for (std::size_t i = 0; i < ps.size(); ++i)
+    if (ppe.on_surface(i)) {
+      r.zs += ps.z[i];
+      ++r.surface;
+    }
+  r.zs /= static_cast<double>(r.surface);
+  r.plain_rows = ppe.plain_rows();
+  std::vector<double> gx(ps.size()), gz(ps.size());
+  ppe.gradient(s, p, gx, gz);
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    if (ps.kind[i] != gs::Kind::Fluid) continue;
+    r.worst = std::max(r.worst, std::abs(p[i] - rho0 * g * (r.zs - ps.z[i])) / (rho0 * g * r.zs));
+    const double k = dt / (rho0 * (1.0 + dt * drag[i]));
+    r.speed = std::max(r.speed, std::hypot(us[i] - k * gx[i], ws[i] - k * gz[i]));
+  }
+  return r;
+}
+
+// Still water over bed B1 (cases/b1_q90_uniform.toml without its slope, l0 = 10 mm): porosity from
+// 0.22 in the bed to 1, per-particle smoothing lengths, Ergun's drag.
 TEST(ParticlePpe, StillWaterOverAPorousBedStaysAtRest) {
   gs::CaseSetup setup = over_bed_b1({"fluid.bed_slope=0"});
   gs::SimState& s = *setup.state;
   s.neighbours.build(s.particles, s.domain);
-  auto& ps = s.particles;
-  std::vector<double> drag;
-  gs::update_porosity_and_drag(s, drag);
   const double dt = 1e-4, g = 9.81;
-  std::vector<double> us(ps.size()), ws(ps.size());
-  double phi_min = 1.0;
-  for (std::size_t i = 0; i < ps.size(); ++i) {
-    const bool fluid = ps.kind[i] == gs::Kind::Fluid;
-    const double d = fluid ? 1.0 + dt * drag[i] : 1.0;
-    us[i] = dt * s.fluid.gx / d;
-    ws[i] = dt * s.fluid.gz / d;
-    if (fluid) phi_min = std::min(phi_min, ps.phi[i]);
-  }
-  gs::isph::ParticlePpe ppe;
-  const auto& sys = ppe.assemble(s, us, ws, drag, dt);
-  std::vector<double> x(sys.n, 0.0), p(ps.size());
-  const auto report = gs::isph::make_sparse_solver("cholmod")->solve(sys, x);
-  ppe.scatter(x, p);
-  double zs = 0.0;
-  std::size_t ns = 0;
-  for (std::size_t i = 0; i < ps.size(); ++i)
-    if (ppe.on_surface(i)) {
-      zs += ps.z[i];
-      ++ns;
-    }
-  zs /= static_cast<double>(ns);
-  std::vector<double> gx(ps.size()), gz(ps.size());
-  ppe.gradient(s, p, gx, gz);
-  double worst = 0.0, speed = 0.0;
-  for (std::size_t i = 0; i < ps.size(); ++i) {
-    if (ps.kind[i] != gs::Kind::Fluid) continue;
-    worst = std::max(worst, std::abs(p[i] - rho0 * g * (zs - ps.z[i])) / (rho0 * g * zs));
-    const double k = dt / (rho0 * (1.0 + dt * drag[i]));
-    speed = std::max(speed, std::hypot(us[i] - k * gx[i], ws[i] - k * gz[i]));
-  }
+  const AtRest r = solve_at_rest(s, dt);
   std::printf(
       "still water over bed B1, one solve: porosity down to %.3f, %zu surface particles at z_s = %.4f m, "
       "%zu plain rows, residual %.1e; largest |p - rho g (z_s - z)| / (rho g z_s) %.1e, largest speed after "
       "the correction %.1e m/s (dt |g| = %.1e)\n",
-      phi_min, ns, zs, ppe.plain_rows(), report.residual, worst, speed, dt * g);
-  ASSERT_LT(phi_min, 0.3);  // the bed is in the system
-  EXPECT_EQ(ppe.plain_rows(), 0u);
-  EXPECT_LT(report.residual, 1e-9);
-  EXPECT_LT(worst, 1e-8);
-  EXPECT_LT(speed, 1e-8 * dt * g);
+      r.phi_min, r.surface, r.zs, r.plain_rows, r.residual, r.worst, r.speed, dt * g);
+  ASSERT_LT(r.phi_min, 0.3);  // the bed is in the system
+  EXPECT_EQ(r.plain_rows, 0u);
+  EXPECT_LT(r.residual, 1e-9);
+  EXPECT_LT(r.worst, 1e-8);
+  EXPECT_LT(r.speed, 1e-8 * dt * g);
+}
+
+// Still water in a channel of 40 x 20 lattice particles over a bottom wall, between three columns of
+// inflow dummies holding rho g (z_s - z) and the imaginary wall standing up to the top row z_s: both
+// boundaries are Dirichlet data on the hydrostatic field, which must then solve the system. In clear
+// water, and with the water and the dummies in a uniform porous medium of the inflow region's porosity
+// 0.75 with Ergun's drag (grains of 20 mm). (The open channel of cases/b1_q90.toml has no flat surface
+// to test this on: its inflow region's lattice has rows of its own.)
+TEST(ParticlePpe, StillWaterBetweenInflowDummiesAndTheImaginaryWallStaysAtRest) {
+  constexpr int nx = 40, nz = 20, layers = 3;
+  const double g = 9.81, top = (nz - 0.5) * l0;
+  for (const double phi : {1.0, 0.75}) {
+    const double m = rho0 * phi * l0 * l0;  // bulk volume l0^2
+    gs::ParticleSet ps;
+    for (int j = 0; j < nz; ++j) {
+      for (int i = 0; i < nx; ++i) ps.add(gs::Kind::Fluid, (i + 0.5) * l0, (j + 0.5) * l0, m, rho0, phi);
+      for (int i = 0; i < layers; ++i) {
+        ps.add(gs::Kind::Inflow, -(i + 0.5) * l0, (j + 0.5) * l0, m, rho0, phi);
+        ps.p.back() = rho0 * g * (top - (j + 0.5) * l0);
+      }
+    }
+    for (int j = 0; j < layers; ++j)
+      for (int i = -layers; i < nx + layers; ++i)
+        ps.add(gs::Kind::Wall, (i + 0.5) * l0, -(j + 0.5) * l0, rho0 * l0 * l0, rho0);
+    gs::Domain d;
+    d.x_min = -10 * l0;
+    d.x_max = (nx + 10) * l0;
+    gs::SimState s(std::move(ps), d, gs::FluidProperties{}, gs::Discretisation{l0, h}, 0.1);
+    if (phi < 1.0) {
+      gs::DragLaw drag;
+      drag.d_s = 0.02;
+      s.porous = gs::PorousMedium::uniform(phi, drag);
+    }
+    gs::OutflowSpec out;
+    out.x_out = nx * l0;
+    out.z_b = 0.0;
+    out.wall_height = top;
+    out.spacing = l0;
+    out.pressure_force = false;
+    s.fixes.add(std::make_unique<gs::ImaginaryWallOutflow>(out));
+    s.neighbours.build(s.particles, s.domain);
+    const double dt = 1e-4;
+    const AtRest r = solve_at_rest(s, dt);
+    std::printf(
+        "still water between inflow dummies and the imaginary wall, porosity %.2f, one solve: %zu surface "
+        "particles at z_s = %.4f m (top row %.4f m), %zu plain rows, residual %.1e; largest |p - rho g (z_s - z)| "
+        "/ (rho g z_s) %.1e, largest speed after the correction %.1e m/s (dt |g| = %.1e)\n",
+        phi, r.surface, r.zs, top, r.plain_rows, r.residual, r.worst, r.speed, dt * g);
+    EXPECT_EQ(r.surface, static_cast<std::size_t>(nx));  // the top row, and only it
+    EXPECT_NEAR(r.zs, top, 1e-12);
+    EXPECT_LT(r.residual, 1e-9);
+    EXPECT_LT(r.worst, 1e-8);
+    EXPECT_LT(r.speed, 1e-8 * dt * g);
+  }
 }
 
 // A uniform flow along the layers of bed B1, on rows shifted against each other as a shear flow leaves
@@ -374,17 +442,5 @@ TEST(ParticlePpe, UniformFlowAlongTheLayersHasNoDivergenceOnShiftedRows) {
         U, higher ? "higher-order" : "standard", n, phi_lo, phi_hi, worst, U / 0.01);
     ASSERT_LT(phi_lo, 0.4);  // the transition is in the check
     EXPECT_LT(worst, 1e-10 * U / 0.01);
-  }
-}
-
-TEST(ParticlePpe, RefusedForOpenChannels) {
-  try {
-    const auto c =
-        gs::config::CaseFile::load(std::string(GRAVELSPH_SOURCE_DIR) + "/cases/b1_q90.toml", gs::case_schema(),
-                                   {"numerics.scheme=\"isph\"", "isph.pressure_equation=\"particle\""});
-    gs::set_up(c);
-    FAIL() << "an open channel (porous inflow, imaginary-wall outflow) with the particle PPE must be refused";
-  } catch (const std::exception& e) {
-    EXPECT_NE(std::string(e.what()).find("isph.pressure_equation"), std::string::npos) << e.what();
   }
 }

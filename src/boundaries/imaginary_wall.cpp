@@ -31,9 +31,7 @@ void ImaginaryWallOutflow::after_force(const SimState& state, double* ax, double
   if (!spec_.pressure_force) return;
   const auto& ps = state.particles;
   const double h = state.discretisation.h, l0 = spec_.spacing, dv = l0 * l0;
-  const double rho_g = state.fluid.rho0 * std::abs(state.fluid.gz), top = spec_.z_b + height_;
-  // Rows at z_b + j l0, j = 1..rows, so that the wall's surface lies half a spacing above the top row.
-  const int rows = static_cast<int>(std::floor(height_ / l0 - 0.5 + 1e-9));
+  const double rho_g = state.fluid.rho0 * std::abs(state.fluid.gz);
   const std::vector<double>& scale = state.neighbours.smoothing_scale();
   const std::size_t n = ps.size();
   with_kernel(state.discretisation.kernel, h, [&](const auto& kernel) {
@@ -48,22 +46,12 @@ void ImaginaryWallOutflow::after_force(const SimState& state, double* ax, double
       // The pair's smoothing length is the mean of the two, as in the pair loop (porosity 1: scale 1).
       const double sab = 0.5 * (sa + 1.0);
       const Kernel k(h * sab, kernel.inv_h / sab);
-      const double reach = k.support();
-      const int j_lo = std::max(1, static_cast<int>(std::floor((ps.z[a] - reach - spec_.z_b) / l0)));
-      const int j_hi = std::min(rows, static_cast<int>(std::ceil((ps.z[a] + reach - spec_.z_b) / l0)));
       double sx = 0.0, sz = 0.0;
-      for (int c = 0; c < spec_.layers; ++c) {
-        const double dx = ps.x[a] - (spec_.x_out + (c + 0.5) * l0);
-        if (dx * dx >= reach * reach) break;
-        for (int j = j_lo; j <= j_hi; ++j) {
-          const double z_o = spec_.z_b + j * l0, dz = ps.z[a] - z_o;
-          const double r2 = dx * dx + dz * dz;
-          if (r2 >= reach * reach) continue;
-          const double f = k.F(std::sqrt(r2)) * (ps.p[a] + rho_g * (top - z_o));
-          sx += f * dx;
-          sz += f * dz;
-        }
-      }
+      for_each_imaginary(ps.x[a], ps.z[a], k.support(), [&](double dx, double dz, double z_o) {
+        const double f = k.F(std::sqrt(dx * dx + dz * dz)) * (ps.p[a] + pressure(rho_g, z_o));
+        sx += f * dx;
+        sz += f * dz;
+      });
       const double c = -F_o * dv / ps.rho[a];  // Eq. (8)
       ax[a] += c * sx;
       az[a] += c * sz;

@@ -12,7 +12,9 @@
 // water surface from X_l to X_r (the surface is parallel to the bed when the drop vanishes); it
 // freezes once the drop and the depth at X_m have stayed within tolerance for `settle` intervals, or
 // at the end of the spin-up.
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <optional>
 
@@ -62,6 +64,27 @@ class ImaginaryWallOutflow final : public Fix {
   // The water surface at X_l, X_m, X_r of the last adjustment (controlled walls only; NaN before the first).
   [[nodiscard]] const std::array<double, 3>& surface() const { return surface_; }
   [[nodiscard]] const OutflowSpec& spec() const { return spec_; }
+
+  // The imaginary particles within `reach` of (x, z), in columns from X_out outwards and rows upwards:
+  // fn(dx, dz, z_o) with r_a - r_o = (dx, dz). Each has volume l0^2 and the hydrostatic pressure
+  // pressure(z_o).
+  template <class Fn>
+  void for_each_imaginary(double x, double z, double reach, Fn&& fn) const {
+    const double l0 = spec_.spacing;
+    const int rows = static_cast<int>(std::floor(height_ / l0 - 0.5 + 1e-9));
+    const int j_lo = std::max(1, static_cast<int>(std::floor((z - reach - spec_.z_b) / l0)));
+    const int j_hi = std::min(rows, static_cast<int>(std::ceil((z + reach - spec_.z_b) / l0)));
+    for (int c = 0; c < spec_.layers; ++c) {
+      const double dx = x - (spec_.x_out + (c + 0.5) * l0);
+      if (dx * dx >= reach * reach) continue;
+      for (int j = j_lo; j <= j_hi; ++j) {
+        const double z_o = spec_.z_b + j * l0, dz = z - z_o;
+        if (dx * dx + dz * dz < reach * reach) fn(dx, dz, z_o);
+      }
+    }
+  }
+  // P_o = rho0 g (z_b + H_ow - z_o), for rho0 g = rho_g.
+  [[nodiscard]] double pressure(double rho_g, double z_o) const { return rho_g * (spec_.z_b + height_ - z_o); }
 
  private:
   void adjust(SimState& state);

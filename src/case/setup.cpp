@@ -69,11 +69,6 @@ void check_consistency(const config::CaseFile& c) {
   if (c.boolean("wcsph.hydrostatic_split") && !c.given("wcsph.hydrostatic_split_level"))
     errors.push_back(
         c.locate("wcsph.hydrostatic_split", "is on: give wcsph.hydrostatic_split_level, the level z_s in m"));
-  if (c.string("numerics.scheme") == "isph" && c.string("isph.pressure_equation") == "particle" &&
-      type == "open_channel")
-    errors.push_back(c.locate("isph.pressure_equation",
-                              "\"particle\" does not support the porous inflow and the imaginary-wall outflow of "
-                              "geometry.type = \"open_channel\": use \"mesh\""));
   const auto layers = c.integer("geometry.wall_layers");
   // A wall particle and a fluid particle of smoothing length h_f reach each other within h + h_f.
   const double support = h * (1.0 + largest_smoothing_scale(c));
@@ -325,9 +320,9 @@ CaseSetup set_up(const config::CaseFile& c) {
           "velocity at l0 = 5 mm, 18 % at 10 mm; docs/verification.md); the isph scheme follows it within 2 to 6 %");
     if (c.string("numerics.scheme") == "isph" && c.string("isph.pressure_equation") == "particle")
       s.warnings.push_back(
-          "the particle pressure equation does not yet hold a flow over the bed's porosity transition: the uniform "
-          "channel over B1 collapses after about 6 s at l0 = 7.5 mm (docs/model-choices.md, \"Known weakness\"); "
-          "isph.pressure_equation = \"mesh\" runs it");
+          "the particle pressure equation does not yet hold a flow along or across a porosity transition: the "
+          "uniform channel over B1 collapses after about 6 s at l0 = 7.5 mm, the open channel B1-Q90 within 1 s "
+          "at 10 mm (docs/model-choices.md, \"Known weakness\"); isph.pressure_equation = \"mesh\" runs them");
   }
   s.scheme = make_scheme(c, layout.reference_speed);
   s.end_time = c.real("numerics.end_time");
