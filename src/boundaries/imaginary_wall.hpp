@@ -39,8 +39,9 @@ struct OutflowSpec {
   double spacing = 0.0;      // l0
   int layers = 3;
   std::optional<OutflowControl> control;
-  // Eq. (8)'s force on the fluid; the incompressible scheme turns it off, its mesh takes the wall's
-  // hydrostatic pressure as open-boundary cells instead.
+  // Eq. (8)'s force on the fluid; the incompressible scheme turns it off: its mesh takes the wall's
+  // hydrostatic pressure as open-boundary cells instead, its particle equation the imaginary particles
+  // as neighbours of known pressure (for_each_imaginary).
   bool pressure_force = true;
 };
 
