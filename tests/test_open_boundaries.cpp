@@ -157,14 +157,16 @@ struct WallForce {
 
 // One fluid particle at rest at (X_out - d, z) with pressure p_a before a tall imaginary wall, no gravity
 // (so the wall's hydrostatic pressure is zero and only P_a acts).
-WallForce wall_force(double d, double p_a, double spacing = l0, int layers = 3) {
+WallForce wall_force(double d, double p_a, double spacing = l0, int layers = 3, bool relaxing_factor = true) {
   gs::ParticleSet ps;
   const double x_out = 1.0;
   ps.add(gs::Kind::Fluid, x_out - d, 0.5, rho0 * l0 * l0, rho0);
   ps.p.back() = p_a;
   auto state = make_state(std::move(ps), 0.0);
   state.neighbours.build(state.particles, state.domain);
-  gs::ImaginaryWallOutflow outflow({x_out, 0.0, 1.0, spacing, layers, std::nullopt});
+  gs::OutflowSpec spec{x_out, 0.0, 1.0, spacing, layers, std::nullopt};
+  spec.relaxing_factor = relaxing_factor;
+  gs::ImaginaryWallOutflow outflow(spec);
   double ax = 0.0, az = 0.0;
   outflow.after_force(state, &ax, &az);
   return {ax, az};
@@ -179,6 +181,17 @@ TEST(ImaginaryWallOutflow, ForceOfEquation8MatchesTheContinuumHalfPlane) {
     EXPECT_NEAR(f.ax, expected, 0.02 * std::abs(expected)) << "d = " << d / h << " h";
     EXPECT_NEAR(f.az, 0.0, 1e-6 * std::abs(expected)) << "a particle mid-height feels no vertical force";
     EXPECT_LT(f.ax, 0.0) << "the wall pushes upstream";
+  }
+}
+
+// outflow.relaxing_factor = "none": F_o = 1, the continuum half-plane's force in full up to the line.
+TEST(ImaginaryWallOutflow, ForceWithoutTheRelaxingFactorIsTheWholeHalfPlane) {
+  const double p_a = 2000.0;
+  for (const double d : {0.1 * h, 0.4 * h, 1.2 * h}) {
+    const WallForce f = wall_force(d, p_a, l0 / 16, 48, false);
+    const double expected = -p_a * line_integral(d) / rho0;
+    EXPECT_NEAR(f.ax, expected, 0.02 * std::abs(expected)) << "d = " << d / h << " h";
+    EXPECT_NEAR(f.ax, wall_force(d, p_a, l0 / 16, 48).ax * 2.0 * h / d, 1e-9 * std::abs(expected));
   }
 }
 

@@ -42,7 +42,7 @@ void ImaginaryWallOutflow::after_force(const SimState& state, double* ax, double
       const double sa = scale.empty() ? 1.0 : scale[a];
       const double gap = spec_.x_out - ps.x[a];
       if (gap <= 0.0 || gap >= 2.0 * h * sa) continue;
-      const double F_o = gap / (2.0 * h * sa);
+      const double F_o = spec_.relaxing_factor ? gap / (2.0 * h * sa) : 1.0;
       // The pair's smoothing length is the mean of the two, as in the pair loop (porosity 1: scale 1).
       const double sab = 0.5 * (sa + 1.0);
       const Kernel k(h * sab, kernel.inv_h / sab);

@@ -43,6 +43,9 @@ struct OutflowSpec {
   // hydrostatic pressure as open-boundary cells instead, its particle equation the imaginary particles
   // as neighbours of known pressure (for_each_imaginary).
   bool pressure_force = true;
+  // Eq. (8)'s relaxing factor F_o = (X_out - x_a) / 2h (the paper's); false: F_o = 1, the wall's full
+  // weight up to the line (outflow.relaxing_factor = "none", docs/model-choices.md).
+  bool relaxing_factor = true;
 };
 
 class ImaginaryWallOutflow final : public Fix {

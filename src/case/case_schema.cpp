@@ -204,6 +204,10 @@ void outflow_section(config::Schema& s) {
       .when("geometry.type", open_channel);
   s.string("outflow.control", "fixed", {"fixed", "auto"}, "keep H_ow, or adjust it during the spin-up")
       .when("geometry.type", open_channel);
+  s.string("outflow.relaxing_factor", "linear", {"linear", "none"},
+           "F_o of Eq. (8) (WCSPH): linear, (X_out - x_a)/2h as in the paper; none, F_o = 1 (not in the paper: with "
+           "the linear factor the depth hardly responds to H_ow here; docs/model-choices.md)")
+      .when("geometry.type", open_channel);
   const std::vector<std::string> automatic{"auto"};
   s.real("outflow.control_interval", 1.0, "s", "time between adjustments of H_ow", Range{}.above(0))
       .when("outflow.control", automatic);

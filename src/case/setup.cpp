@@ -167,6 +167,7 @@ void add_open_boundaries(const config::CaseFile& c, const OpenChannelSpec& spec,
   out.spacing = state.discretisation.l0;
   out.layers = static_cast<int>(c.integer("outflow.layers"));
   out.pressure_force = c.string("numerics.scheme") == "wcsph";
+  out.relaxing_factor = c.string("outflow.relaxing_factor") == "linear";
   if (c.string("outflow.control") == "auto") {
     OutflowControl k;
     k.x_l = g.x_l;

@@ -40,13 +40,6 @@ void install_study_signals() {
   sigaction(SIGTERM, &action, nullptr);
 }
 
-std::string read_text(const fs::path& p) {
-  std::ifstream f(p);
-  std::ostringstream text;
-  text << f.rdbuf();
-  return text.str();
-}
-
 // The last non-empty line of a log, for the progress line of a failed job.
 std::string last_line(const fs::path& log) {
   std::ifstream f(log);
@@ -92,21 +85,30 @@ std::optional<study::Job> run_job(const study::Variant& v, const study::Study& s
 }
 
 // The lines of a TOML text that are not comments.
+// The parameters of a resolved.toml without its comments: the comment lines and the "  # default" mark
+// (a value read back from a resolved file counts as given).
 std::string without_comments(const std::string& text) {
+  static constexpr std::string_view mark = "  # default";
   std::istringstream in(text);
   std::string out;
-  for (std::string line; std::getline(in, line);)
-    if (line.empty() || line[0] != '#') out += line + '\n';
+  for (std::string line; std::getline(in, line);) {
+    if (!line.empty() && line[0] == '#') continue;
+    if (line.ends_with(mark)) line.resize(line.size() - mark.size());
+    out += line + '\n';
+  }
   return out;
 }
 
 // A folder that holds a run of other parameters (from the case file or the overrides) is not the
 // variant's: its resolved.toml, every parameter's value, must be the variant's. Comments (the case
-// file's path among them) may differ.
+// file's path among them) may differ. The folder's file is read through the schema, so that a parameter
+// added to gravelsph since the run was set up takes its default there as in the variant (the run
+// continues unchanged exactly when the variant keeps that default).
 void check_definition(const study::Variant& v, const fs::path& folder) {
   if (!fs::exists(folder / "resolved.toml")) return;
   const auto c = config::CaseFile::load(v.case_file, case_schema(), v.overrides);
-  if (without_comments(read_text(folder / "resolved.toml")) != without_comments(c.resolved_toml()))
+  const auto held = config::CaseFile::load(folder / "resolved.toml", case_schema());
+  if (without_comments(held.resolved_toml()) != without_comments(c.resolved_toml()))
     throw std::runtime_error(fmt::format(
         "{} holds a run with other parameters than variant '{}' (its resolved.toml differs from {} with the "
         "study's --set): delete the folder or give the study another --out",
