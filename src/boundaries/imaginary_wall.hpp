@@ -69,9 +69,9 @@ class ImaginaryWallOutflow final : public Fix {
   [[nodiscard]] const std::array<double, 3>& surface() const { return surface_; }
   [[nodiscard]] const OutflowSpec& spec() const { return spec_; }
 
-  // The imaginary particles within `reach` of (x, z), in columns from X_out outwards and rows upwards:
-  // fn(dx, dz, z_o) with r_a - r_o = (dx, dz). Each has volume l0^2 and the hydrostatic pressure
-  // pressure(z_o).
+  // The imaginary particles within `reach` of (x, z), in columns at X_out + (c + 1/2) l0 and rows at
+  // z_b + j l0, j = 1..rows (the wall's surface half a spacing above the top row): fn(dx, dz, z_o) with
+  // r_a - r_o = (dx, dz). Each has volume l0^2 and the hydrostatic pressure pressure(z_o).
   template <class Fn>
   void for_each_imaginary(double x, double z, double reach, Fn&& fn) const {
     const double l0 = spec_.spacing;
