@@ -64,6 +64,22 @@ void for_each_imaginary_neighbour(const ImaginaryWallOutflow& wall, const SimSta
   });
 }
 
+// The same for every fluid particle i: fn(i, pr, P_o, s_ab, V_o) (nothing without an imaginary wall).
+// Each call writes to particle i only, so the loop runs in parallel.
+template <class Kernel, class Fn>
+void for_each_imaginary_pair(const ImaginaryWallOutflow* wall, const SimState& s, const Kernel& kernel,
+                             const double* scale, Fn&& fn) {
+  if (!wall) return;
+  const double vo = wall->spec().spacing * wall->spec().spacing;
+  const std::size_t n = s.particles.size();
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (s.particles.kind[i] != Kind::Fluid) continue;
+    for_each_imaginary_neighbour(*wall, s, kernel, scale, static_cast<std::uint32_t>(i),
+                                 [&](const Pair& pr, double p_o, double sab) { fn(i, pr, p_o, sab, vo); });
+  }
+}
+
 // Sweep 1: position divergence, kernel density, correction matrix, the gradient of the predicted
 // velocity u* and of the drag factor k = 1 / (1 + dt K), the wall rows' weights, and the number of
 // matrix entries of every row. A wall shows a fluid neighbour a the velocity k_a u*_w of a wall at rest
@@ -102,7 +118,8 @@ struct Geometry {
     m[3 * b + 1] += va * mxz;
     m[3 * b + 2] += va * mzz;
     // A wall at rest or a dummy, seen from the fluid side (1 * u is exact, so clear water keeps its sums).
-    const double du = F * (seen_u(b, a, fb) - seen_u(a, b, fa)), dw = F * (seen_w(b, a, fb) - seen_w(a, b, fa));
+    const double du = F * (seen(us, gx, b, a, fb) - seen(us, gx, a, b, fa)),
+                 dw = F * (seen(ws, gz, b, a, fb) - seen(ws, gz, a, b, fa));
     if (k && fa && fb) {
       const double dc = F * (k[b] - k[a]);
       acc.gcx += vb * dc * dx;
@@ -148,16 +165,11 @@ struct Geometry {
     wrhs[a] += acc.wrhs;
     count[a] += acc.count;
   }
-  // The predicted velocity of particle j as fluid particle i sees it.
-  [[nodiscard]] double seen_u(std::uint32_t j, std::uint32_t i, bool fluid_j) const {
-    if (fluid_j) return us[j];
+  // One component (v, with gravity's g) of the predicted velocity of particle j as fluid particle i sees it.
+  [[nodiscard]] double seen(const double* v, double g, std::uint32_t j, std::uint32_t i, bool fluid_j) const {
+    if (fluid_j) return v[j];
     const double ki = k ? k[i] : 1.0;
-    return ps.kind[j] == Kind::Inflow ? us[j] + ki * dt * gx : ki * us[j];
-  }
-  [[nodiscard]] double seen_w(std::uint32_t j, std::uint32_t i, bool fluid_j) const {
-    if (fluid_j) return ws[j];
-    const double ki = k ? k[i] : 1.0;
-    return ps.kind[j] == Kind::Inflow ? ws[j] + ki * dt * gz : ki * ws[j];
+    return ps.kind[j] == Kind::Inflow ? v[j] + ki * dt * g : ki * v[j];
   }
 };
 
@@ -456,23 +468,16 @@ const SparseSystem& ParticlePpe::assemble(const SimState& s, std::span<const dou
   }
   const double w0 = with_kernel(s.discretisation.kernel, h, [](const auto& k) { return k.W(0.0); });
   const double* scale = scale_of(s);
-  if (outflow_) {  // the imaginary wall's particles in the kernel sums; their velocity is a's (zero gradient)
-    const double vo = outflow_->spec().spacing * outflow_->spec().spacing;
-    with_kernel(s.discretisation.kernel, h, [&](const auto& k) {
-#pragma omp parallel for schedule(static)
-      for (std::size_t i = 0; i < n; ++i) {
-        if (ps.kind[i] != Kind::Fluid) continue;
-        const auto a = static_cast<std::uint32_t>(i);
-        for_each_imaginary_neighbour(*outflow_, s, k, scale, a, [&](const Pair& pr, double, double) {
-          div_r_[i] -= vo * pr.F * pr.r2;
-          rho_hat_[i] += rho0 * vo * pr.W;
-          m_[3 * i] -= vo * pr.F * pr.dx * pr.dx;
-          m_[3 * i + 1] -= vo * pr.F * pr.dx * pr.dz;
-          m_[3 * i + 2] -= vo * pr.F * pr.dz * pr.dz;
-        });
-      }
+  // The imaginary wall's particles in the kernel sums; their velocity is a's (zero gradient).
+  with_kernel(s.discretisation.kernel, h, [&](const auto& k) {
+    for_each_imaginary_pair(outflow_, s, k, scale, [&](std::size_t i, const Pair& pr, double, double, double vo) {
+      div_r_[i] -= vo * pr.F * pr.r2;
+      rho_hat_[i] += rho0 * vo * pr.W;
+      m_[3 * i] -= vo * pr.F * pr.dx * pr.dx;
+      m_[3 * i + 1] -= vo * pr.F * pr.dx * pr.dz;
+      m_[3 * i + 2] -= vo * pr.F * pr.dz * pr.dz;
     });
-  }
+  });
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     rho_hat_[i] += scale ? rho0 * vol_[i] * w0 / (scale[i] * scale[i]) : ps.m[i] * w0;
@@ -513,18 +518,11 @@ const SparseSystem& ParticlePpe::assemble(const SimState& s, std::span<const dou
       using K = std::decay_t<decltype(k)>;
       LaplacianMoment<K> mom{ps, {k, opt_.higher_order_laplacian, 0.01 * h * h, scale}, vol_.data(), e_.data()};
       for_each_pair(s.neighbours, ps, s.domain, k, mom);
-      if (!outflow_) return;
-      const double vo = outflow_->spec().spacing * outflow_->spec().spacing;
-#pragma omp parallel for schedule(static)
-      for (std::size_t i = 0; i < n; ++i) {
-        if (ps.kind[i] != Kind::Fluid) continue;
-        for_each_imaginary_neighbour(*outflow_, s, k, scale, static_cast<std::uint32_t>(i),
-                                     [&](const Pair& pr, double, double sab) {
-                                       const double w = vo * mom.weight.at_scale(sab, pr);
-                                       e_[2 * i] -= w * pr.dx;
-                                       e_[2 * i + 1] -= w * pr.dz;
-                                     });
-      }
+      for_each_imaginary_pair(outflow_, s, k, scale, [&](std::size_t i, const Pair& pr, double, double sab, double vo) {
+        const double w = vo * mom.weight.at_scale(sab, pr);
+        e_[2 * i] -= w * pr.dx;
+        e_[2 * i + 1] -= w * pr.dz;
+      });
     });
   }
   dt_ = dt;
@@ -595,25 +593,20 @@ const SparseSystem& ParticlePpe::build(const SimState& s) {
                   known_plain_.data(),
                   held_.data()};
     for_each_pair(s.neighbours, ps, s.domain, k, mat);
-    if (!outflow_) return;
     // The imaginary wall: neighbours of known pressure P_o.
-    const double vo = outflow_->spec().spacing * outflow_->spec().spacing;
-    const double* scale = scale_of(s);
-#pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) {
-      if (ps.kind[i] != Kind::Fluid || unknown_[i] < 0) continue;
-      const auto a = static_cast<std::uint32_t>(i);
-      for_each_imaginary_neighbour(*outflow_, s, k, scale, a, [&](const Pair& pr, double p_o, double sab) {
-        const double kappa = mat.weight.at_scale(sab, pr);
-        const double k0 = vo * mat.cf.mean(a, a, true, false) * kappa,
-                     kc = corrected_weight(vo, kappa, mat.e, mat.L, mat.cf, a, a, true, false, pr, 1.0);
-        diag_[i] += kc;
-        diag_plain_[i] += k0;
-        known_[i] += kc * p_o;
-        known_plain_[i] += k0 * p_o;
-        held_[i] = 1;
-      });
-    }
+    for_each_imaginary_pair(
+        outflow_, s, k, scale_of(s), [&](std::size_t i, const Pair& pr, double p_o, double sab, double vo) {
+          if (unknown_[i] < 0) return;
+          const auto a = static_cast<std::uint32_t>(i);
+          const double kappa = mat.weight.at_scale(sab, pr);
+          const double k0 = vo * mat.cf.mean(a, a, true, false) * kappa,
+                       kc = corrected_weight(vo, kappa, mat.e, mat.L, mat.cf, a, a, true, false, pr, 1.0);
+          diag_[i] += kc;
+          diag_plain_[i] += k0;
+          known_[i] += kc * p_o;
+          known_plain_[i] += k0 * p_o;
+          held_[i] = 1;
+        });
   });
 
   // 4. Compressed rows, columns ascending; the right-hand side.
@@ -717,19 +710,12 @@ void ParticlePpe::gradient(const SimState& s, std::span<const double> p, std::sp
   Gradient grad{s.particles, p.data(), vol_.data(), gx.data(), gz.data()};
   with_kernel(s.discretisation.kernel, s.discretisation.h, [&](const auto& k) {
     for_each_pair(s.neighbours, s.particles, s.domain, k, grad);
-    if (!outflow_) return;
-    const double vo = outflow_->spec().spacing * outflow_->spec().spacing;
-    const double* scale = scale_of(s);
-#pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) {
-      if (s.particles.kind[i] != Kind::Fluid) continue;
-      for_each_imaginary_neighbour(*outflow_, s, k, scale, static_cast<std::uint32_t>(i),
-                                   [&](const Pair& pr, double p_o, double) {
-                                     const double f = vo * (p_o - p[i]) * pr.F;
-                                     gx[i] += f * pr.dx;
-                                     gz[i] += f * pr.dz;
-                                   });
-    }
+    for_each_imaginary_pair(outflow_, s, k, scale_of(s),
+                            [&](std::size_t i, const Pair& pr, double p_o, double, double vo) {
+                              const double f = vo * (p_o - p[i]) * pr.F;
+                              gx[i] += f * pr.dx;
+                              gz[i] += f * pr.dz;
+                            });
   });
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
