@@ -1,6 +1,6 @@
 // Particle shifting (sim/particle_shifting.hpp) applied alone, step after step, to a disordered
 // lattice moving at a uniform velocity: it orders the particles, keeps the uniform flow exactly
-// uniform, and does not push particles through the free surface.
+// uniform, does not push particles through the free surface, and does not push them into a wall.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -25,8 +25,9 @@ struct Jitter {
 };
 
 // nx x nz fluid particles moving at U, jittered by up to `jitter` spacings; with `walls`, three rows of
-// wall particles below and an open top (periodic in x only), else periodic in x and z.
-gs::SimState make_state(int nx, int nz, double jitter, bool walls) {
+// wall particles below, the fluid lifted `gap` spacings off them, and an open top (periodic in x only),
+// else periodic in x and z.
+gs::SimState make_state(int nx, int nz, double jitter, bool walls, double gap = 0.0) {
   gs::ParticleSet ps;
   Jitter rnd;
   const int w0 = walls ? -3 : 0;
@@ -34,7 +35,9 @@ gs::SimState make_state(int nx, int nz, double jitter, bool walls) {
     for (int i = 0; i < nx; ++i) {
       const bool wall = j < 0;
       const double dx = wall ? 0.0 : jitter * l0 * rnd(), dz = wall ? 0.0 : jitter * l0 * rnd();
-      ps.add(wall ? gs::Kind::Wall : gs::Kind::Fluid, (i + 0.5) * l0 + dx, (j + 0.5) * l0 + dz, rho0 * l0 * l0, rho0);
+      const double lift = wall ? 0.0 : gap * l0;
+      ps.add(wall ? gs::Kind::Wall : gs::Kind::Fluid, (i + 0.5) * l0 + dx, (j + 0.5) * l0 + dz + lift, rho0 * l0 * l0,
+             rho0);
       if (!wall) ps.u.back() = U;
     }
   gs::Domain d;
@@ -79,6 +82,13 @@ double highest_fluid(const gs::SimState& s) {
   return top;
 }
 
+double lowest_fluid(const gs::SimState& s) {
+  double low = 1e30;
+  for (std::size_t i = 0; i < s.particles.size(); ++i)
+    if (s.particles.kind[i] == gs::Kind::Fluid) low = std::min(low, s.particles.z[i]);
+  return low;
+}
+
 }  // namespace
 
 TEST(ParticleShifting, OrdersADisorderedLatticeAndKeepsAUniformFlowUniform) {
@@ -115,6 +125,28 @@ TEST(ParticleShifting, OptimisedShiftingKeepsParticlesUnderTheFreeSurface) {
       EXPECT_LT(rise, 0.3);
     } else {
       EXPECT_GT(rise, 1.0);
+    }
+  }
+}
+
+// A fluid lattice standing half a spacing further off a wall than the wall's own spacing, as the porous
+// inflow zone's lattice over the flume's bottom does: C dips next to the wall, and the shift down its
+// gradient pulls the bottom row towards the wall. With the part towards the wall dropped it stays.
+TEST(ParticleShifting, ShiftingDoesNotPushParticlesTowardsAWall) {
+  const double start = 1.0 * l0;  // the bottom row's height: 0.5 l0 plus the gap of 0.5 l0
+  for (const bool keep_off : {true, false}) {
+    auto s = make_state(40, 15, 0.0, true, 0.5);
+    gs::ShiftingSpec spec{gs::ShiftingType::Optimised};
+    spec.keep_off_walls = keep_off;
+    gs::ParticleShifting fix(spec);
+    shift(s, fix, 200);
+    const double drop = (start - lowest_fluid(s)) / l0;
+    std::printf("shifting (%s): the bottom row moved %.4f l0 towards the wall\n",
+                keep_off ? "kept off walls" : "unguarded", drop);
+    if (keep_off) {
+      EXPECT_LE(drop, 1e-12);
+    } else {
+      EXPECT_GT(drop, 0.1);  // the test can tell
     }
   }
 }

@@ -9,20 +9,32 @@ namespace gs {
 
 namespace {
 
-// First sweep: C_a (less a's own term), grad C_a, and the gradients of the fields carried by the shift.
+// First sweep: C_a (less a's own term), grad C_a, the gradients of the fields carried by the shift,
+// and the wall part of grad C_a, sum_w V_w grad_a W_aw, which points from a towards the walls it sees.
 struct ConcentrationGroup {
   static constexpr bool needs_W = true;
   const ParticleSet& ps;
   const double* volume;
-  double *c, *cx, *cz, *ux, *uz, *wx, *wz, *px, *pz, *rx, *rz;
+  double *c, *cx, *cz, *ux, *uz, *wx, *wz, *px, *pz, *rx, *rz, *tx, *tz;
   struct Acc {
     double u, w, p, rho, v;
-    double c = 0, cx = 0, cz = 0, ux = 0, uz = 0, wx = 0, wz = 0, px = 0, pz = 0, rx = 0, rz = 0;
+    bool wall;
+    double c = 0, cx = 0, cz = 0, ux = 0, uz = 0, wx = 0, wz = 0, px = 0, pz = 0, rx = 0, rz = 0, tx = 0, tz = 0;
   };
-  [[nodiscard]] Acc begin(std::uint32_t a) const { return {ps.u[a], ps.w[a], ps.p[a], ps.rho[a], volume[a]}; }
+  [[nodiscard]] Acc begin(std::uint32_t a) const {
+    return {ps.u[a], ps.w[a], ps.p[a], ps.rho[a], volume[a], ps.kind[a] == Kind::Wall};
+  }
   void interact(Acc& A, const Pair& pr) {
     const std::uint32_t b = pr.b;
     const double vb = volume[b], gx = pr.F * pr.dx, gz = pr.F * pr.dz;  // grad_a W_ab = -grad_b W_ba
+    if (ps.kind[b] == Kind::Wall) {
+      A.tx += vb * gx;
+      A.tz += vb * gz;
+    }
+    if (A.wall) {
+      tx[b] -= A.v * gx;
+      tz[b] -= A.v * gz;
+    }
     const double du = ps.u[b] - A.u, dw = ps.w[b] - A.w, dp = ps.p[b] - A.p, dr = ps.rho[b] - A.rho;
     A.c += vb * pr.W;
     A.cx += vb * gx;
@@ -61,6 +73,8 @@ struct ConcentrationGroup {
     pz[a] += A.pz;
     rx[a] += A.rx;
     rz[a] += A.rz;
+    tx[a] += A.tx;
+    tz[a] += A.tz;
   }
 };
 
@@ -99,7 +113,7 @@ struct SurfaceGroup {
 }  // namespace
 
 void ParticleShifting::resize(std::size_t n) {
-  for (auto* v : {&c_, &cx_, &cz_, &ux_, &uz_, &wx_, &wz_, &px_, &pz_, &rx_, &rz_, &nx_, &nz_, &volume_}) {
+  for (auto* v : {&c_, &cx_, &cz_, &ux_, &uz_, &wx_, &wz_, &px_, &pz_, &rx_, &rz_, &tx_, &tz_, &nx_, &nz_, &volume_}) {
     if (n > v->capacity()) v->reserve(n + n / 16);
     v->assign(n, 0.0);
   }
@@ -126,8 +140,9 @@ void ParticleShifting::end_of_step(SimState& state) {
   const double h = state.discretisation.h, D = spec_.coefficient * h * std::sqrt(umax2) * dt;
   if (!(D > 0.0)) return;
 
-  ConcentrationGroup conc{ps,         volume_.data(), c_.data(),  cx_.data(), cz_.data(), ux_.data(), uz_.data(),
-                          wx_.data(), wz_.data(),     px_.data(), pz_.data(), rx_.data(), rz_.data()};
+  ConcentrationGroup conc{ps,         volume_.data(), c_.data(),  cx_.data(), cz_.data(),
+                          ux_.data(), uz_.data(),     wx_.data(), wz_.data(), px_.data(),
+                          pz_.data(), rx_.data(),     rz_.data(), tx_.data(), tz_.data()};
   sweep_pairs(state, conc);
   // a's own term of C_a, with its own smoothing length where it varies (porous media).
   const auto& scale = state.neighbours.smoothing_scale();
@@ -168,6 +183,13 @@ void ParticleShifting::end_of_step(SimState& state) {
       }
     }
     double dx = -D * gx, dz = -D * gz;
+    if (spec_.keep_off_walls) {  // drop the part of the shift towards the walls a sees
+      const double len = std::hypot(tx_[i], tz_[i]);
+      if (const double towards = len > 0.0 ? (dx * tx_[i] + dz * tz_[i]) / len : 0.0; towards > 0.0) {
+        dx -= towards * tx_[i] / len;
+        dz -= towards * tz_[i] / len;
+      }
+    }
     const double d2 = dx * dx + dz * dz;
     if (d2 > cap * cap) {
       const double f = cap / std::sqrt(d2);
