@@ -139,18 +139,21 @@ TEST(CaseSetup, StandingWaveAmplitudeAndTankHeightAreChecked) {
   EXPECT_EQ(shallow[0].key, "geometry.mean_depth");
 }
 
-// The particle pressure equation over a bed runs, but set-up says that its flow over the porosity
-// transition does not hold yet (docs/model-choices.md); the mesh equation gets no such warning.
-TEST(CaseSetup, ParticlePressureEquationOverABedIsWarnedAbout) {
-  auto warnings_of = [](const char* equation) {
+// The particle pressure equation over a bed runs, but without optimised shifting set-up says that its
+// shear flow does not hold (docs/model-choices.md); with shifting, or with the mesh equation, no warning.
+TEST(CaseSetup, ParticlePressureEquationWithoutShiftingIsWarnedAbout) {
+  auto warned = [](const char* equation, const char* shifting) {
     const auto c =
         gs::config::CaseFile::load(std::string(GRAVELSPH_SOURCE_DIR) + "/cases/b1_q90_uniform.toml", gs::case_schema(),
                                    {"numerics.scheme=\"isph\"", "numerics.particle_spacing=0.02",
-                                    std::string("isph.pressure_equation=\"") + equation + "\""});
-    return gs::set_up(c).warnings;
+                                    std::string("isph.pressure_equation=\"") + equation + "\"",
+                                    std::string("shifting.type=\"") + shifting + "\""});
+    bool found = false;
+    for (const auto& w : gs::set_up(c).warnings) found = found || w.find("lose their order") != std::string::npos;
+    return found;
   };
-  bool warned = false;
-  for (const auto& w : warnings_of("particle")) warned = warned || w.find("porosity transition") != std::string::npos;
-  EXPECT_TRUE(warned);
-  for (const auto& w : warnings_of("mesh")) EXPECT_EQ(w.find("porosity transition"), std::string::npos) << w;
+  EXPECT_TRUE(warned("particle", "none"));
+  EXPECT_TRUE(warned("particle", "fickian"));
+  EXPECT_FALSE(warned("particle", "optimised"));
+  EXPECT_FALSE(warned("mesh", "none"));
 }

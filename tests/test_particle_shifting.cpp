@@ -24,10 +24,10 @@ struct Jitter {
   }
 };
 
-// nx x nz fluid particles moving at U, jittered by up to `jitter` spacings; with `walls`, three rows of
-// wall particles below, the fluid lifted `gap` spacings off them, and an open top (periodic in x only),
-// else periodic in x and z.
-gs::SimState make_state(int nx, int nz, double jitter, bool walls, double gap = 0.0) {
+// nx x nz fluid particles moving at U, jittered by up to `jitter` spacings, their rows `row` spacings
+// apart; with `walls`, three rows of wall particles below and an open top (periodic in x only), else
+// periodic in x and z.
+gs::SimState make_state(int nx, int nz, double jitter, bool walls, double row = 1.0) {
   gs::ParticleSet ps;
   Jitter rnd;
   const int w0 = walls ? -3 : 0;
@@ -35,9 +35,8 @@ gs::SimState make_state(int nx, int nz, double jitter, bool walls, double gap = 
     for (int i = 0; i < nx; ++i) {
       const bool wall = j < 0;
       const double dx = wall ? 0.0 : jitter * l0 * rnd(), dz = wall ? 0.0 : jitter * l0 * rnd();
-      const double lift = wall ? 0.0 : gap * l0;
-      ps.add(wall ? gs::Kind::Wall : gs::Kind::Fluid, (i + 0.5) * l0 + dx, (j + 0.5) * l0 + dz + lift, rho0 * l0 * l0,
-             rho0);
+      const double zj = wall ? (j + 0.5) * l0 : (0.5 + j * row) * l0;
+      ps.add(wall ? gs::Kind::Wall : gs::Kind::Fluid, (i + 0.5) * l0 + dx, zj + dz, rho0 * l0 * l0, rho0);
       if (!wall) ps.u.back() = U;
     }
   gs::Domain d;
@@ -129,24 +128,24 @@ TEST(ParticleShifting, OptimisedShiftingKeepsParticlesUnderTheFreeSurface) {
   }
 }
 
-// A fluid lattice standing half a spacing further off a wall than the wall's own spacing, as the porous
-// inflow zone's lattice over the flume's bottom does: C dips next to the wall, and the shift down its
-// gradient pulls the bottom row towards the wall. With the part towards the wall dropped it stays.
-TEST(ParticleShifting, ShiftingDoesNotPushParticlesTowardsAWall) {
-  const double start = 1.0 * l0;  // the bottom row's height: 0.5 l0 plus the gap of 0.5 l0
-  for (const bool keep_off : {true, false}) {
-    auto s = make_state(40, 15, 0.0, true, 0.5);
+// A fluid squeezed to rows 0.7 l0 apart over a wall (C about 1.4, as the porous inflow zone's fluid
+// gets where it stalls beside the dummies): the shift spreads it out, downwards too, and unguarded it
+// carries the bottom rows through the wall. Within 0.75 l0 of a wall particle the part of the shift
+// towards the wall is dropped, so the fluid stops short of it.
+TEST(ParticleShifting, ShiftingDoesNotPushParticlesIntoAWall) {
+  for (const double guard : {0.75, 0.0}) {
+    auto s = make_state(40, 15, 0.0, true, 0.7);
     gs::ShiftingSpec spec{gs::ShiftingType::Optimised};
-    spec.keep_off_walls = keep_off;
+    spec.wall_distance = guard;
     gs::ParticleShifting fix(spec);
-    shift(s, fix, 200);
-    const double drop = (start - lowest_fluid(s)) / l0;
-    std::printf("shifting (%s): the bottom row moved %.4f l0 towards the wall\n",
-                keep_off ? "kept off walls" : "unguarded", drop);
-    if (keep_off) {
-      EXPECT_LE(drop, 1e-12);
+    shift(s, fix, 400);
+    const double closest = (lowest_fluid(s) + 0.5 * l0) / l0;  // above the wall's top row, at -l0/2
+    std::printf("shifting (guard %.2f l0): the lowest particle ends %.3f l0 above the wall's top row\n", guard,
+                closest);
+    if (guard > 0.0) {
+      EXPECT_GT(closest, guard - spec.max_shift);  // the last shift before the guard acts may end inside it
     } else {
-      EXPECT_GT(drop, 0.1);  // the test can tell
+      EXPECT_LT(closest, 0.0);  // through the wall's top row: the test can tell
     }
   }
 }

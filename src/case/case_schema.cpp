@@ -354,8 +354,8 @@ void isph_section(config::Schema& s) {
   s.string("isph.pressure_equation", "mesh", {"mesh", "particle"},
            "where the pressure Poisson equation is solved: mesh, the background mesh above; particle, on the "
            "particles (issue 6; clear water or a porous bed; free-surface particles p = 0, walls by hydrostatic "
-           "extrapolation, inflow dummies and the imaginary wall as known pressures; over a porosity transition "
-           "not yet stable; docs/model-choices.md, \"Particle pressure Poisson "
+           "extrapolation, inflow dummies and the imaginary wall as known pressures; a shear flow needs "
+           "shifting.type = \"optimised\"; docs/model-choices.md, \"Particle pressure Poisson "
            "equation\"). isph.linear_solver picks SuiteSparse (UMFPACK for this unsymmetric matrix) or PETSc "
            "(default -ksp_type gmres -pc_type ilu, right preconditioning, rtol 1e-10)");
   const std::vector<std::string> particle{"particle"};

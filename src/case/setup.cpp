@@ -319,11 +319,13 @@ CaseSetup set_up(const config::CaseFile& c) {
       s.warnings.push_back(
           "with WCSPH the free flow of a uniform channel runs slower than the column model's (9 % of the surface "
           "velocity at l0 = 5 mm, 18 % at 10 mm; docs/verification.md); the isph scheme follows it within 2 to 6 %");
-    if (c.string("numerics.scheme") == "isph" && c.string("isph.pressure_equation") == "particle")
+    if (c.string("numerics.scheme") == "isph" && c.string("isph.pressure_equation") == "particle" &&
+        c.string("shifting.type") != "optimised")
       s.warnings.push_back(
-          "the particle pressure equation does not yet hold a flow along or across a porosity transition: the "
-          "uniform channel over B1 collapses after about 6 s at l0 = 7.5 mm, the open channel B1-Q90 within 1 s "
-          "at 10 mm (docs/model-choices.md, \"Known weakness\"); isph.pressure_equation = \"mesh\" runs them");
+          "without optimised shifting the particle pressure equation's particles lose their order in a shear flow: "
+          "the uniform channel over B1 collapses after about 7 s at l0 = 7.5 mm, the open channel B1-Q90 within 1 s "
+          "at 10 mm; shifting.type = \"optimised\" runs them (docs/model-choices.md, \"Shear flow needs particle "
+          "shifting\")");
   }
   s.scheme = make_scheme(c, layout.reference_speed);
   s.end_time = c.real("numerics.end_time");

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "sim/pair_sweep.hpp"
 
@@ -10,16 +11,18 @@ namespace gs {
 namespace {
 
 // First sweep: C_a (less a's own term), grad C_a, the gradients of the fields carried by the shift,
-// and the wall part of grad C_a, sum_w V_w grad_a W_aw, which points from a towards the walls it sees.
+// the wall part of grad C_a, sum_w V_w grad_a W_aw, which points from a towards the walls it sees, and
+// the squared distance from a to its nearest wall particle.
 struct ConcentrationGroup {
   static constexpr bool needs_W = true;
   const ParticleSet& ps;
   const double* volume;
-  double *c, *cx, *cz, *ux, *uz, *wx, *wz, *px, *pz, *rx, *rz, *tx, *tz;
+  double *c, *cx, *cz, *ux, *uz, *wx, *wz, *px, *pz, *rx, *rz, *tx, *tz, *wall_r2;
   struct Acc {
     double u, w, p, rho, v;
     bool wall;
     double c = 0, cx = 0, cz = 0, ux = 0, uz = 0, wx = 0, wz = 0, px = 0, pz = 0, rx = 0, rz = 0, tx = 0, tz = 0;
+    double wall_r2 = std::numeric_limits<double>::infinity();
   };
   [[nodiscard]] Acc begin(std::uint32_t a) const {
     return {ps.u[a], ps.w[a], ps.p[a], ps.rho[a], volume[a], ps.kind[a] == Kind::Wall};
@@ -30,10 +33,12 @@ struct ConcentrationGroup {
     if (ps.kind[b] == Kind::Wall) {
       A.tx += vb * gx;
       A.tz += vb * gz;
+      A.wall_r2 = std::min(A.wall_r2, pr.r2);
     }
     if (A.wall) {
       tx[b] -= A.v * gx;
       tz[b] -= A.v * gz;
+      wall_r2[b] = std::min(wall_r2[b], pr.r2);
     }
     const double du = ps.u[b] - A.u, dw = ps.w[b] - A.w, dp = ps.p[b] - A.p, dr = ps.rho[b] - A.rho;
     A.c += vb * pr.W;
@@ -75,6 +80,7 @@ struct ConcentrationGroup {
     rz[a] += A.rz;
     tx[a] += A.tx;
     tz[a] += A.tz;
+    wall_r2[a] = std::min(wall_r2[a], A.wall_r2);
   }
 };
 
@@ -117,6 +123,8 @@ void ParticleShifting::resize(std::size_t n) {
     if (n > v->capacity()) v->reserve(n + n / 16);
     v->assign(n, 0.0);
   }
+  if (n > wall_r2_.capacity()) wall_r2_.reserve(n + n / 16);
+  wall_r2_.assign(n, std::numeric_limits<double>::infinity());
   for (auto* v : {&surface_, &near_surface_}) {
     if (n > v->capacity()) v->reserve(n + n / 16);
     v->assign(n, 0);
@@ -140,9 +148,9 @@ void ParticleShifting::end_of_step(SimState& state) {
   const double h = state.discretisation.h, D = spec_.coefficient * h * std::sqrt(umax2) * dt;
   if (!(D > 0.0)) return;
 
-  ConcentrationGroup conc{ps,         volume_.data(), c_.data(),  cx_.data(), cz_.data(),
-                          ux_.data(), uz_.data(),     wx_.data(), wz_.data(), px_.data(),
-                          pz_.data(), rx_.data(),     rz_.data(), tx_.data(), tz_.data()};
+  ConcentrationGroup conc{ps,         volume_.data(), c_.data(),  cx_.data(),     cz_.data(), ux_.data(),
+                          uz_.data(), wx_.data(),     wz_.data(), px_.data(),     pz_.data(), rx_.data(),
+                          rz_.data(), tx_.data(),     tz_.data(), wall_r2_.data()};
   sweep_pairs(state, conc);
   // a's own term of C_a, with its own smoothing length where it varies (porous media).
   const auto& scale = state.neighbours.smoothing_scale();
@@ -169,6 +177,7 @@ void ParticleShifting::end_of_step(SimState& state) {
   // The shift, capped, and the fields carried along to first order.
   const bool optimised = spec_.type == ShiftingType::Optimised;
   const double cap = spec_.max_shift * state.discretisation.l0;
+  const double wall_guard = spec_.wall_distance * state.discretisation.l0, wall_guard2 = wall_guard * wall_guard;
   double moved2 = 0.0;
 #pragma omp parallel for schedule(static) reduction(max : moved2)
   for (std::size_t i = 0; i < n; ++i) {
@@ -183,7 +192,7 @@ void ParticleShifting::end_of_step(SimState& state) {
       }
     }
     double dx = -D * gx, dz = -D * gz;
-    if (spec_.keep_off_walls) {  // drop the part of the shift towards the walls a sees
+    if (wall_r2_[i] < wall_guard2) {  // near a wall: drop the part of the shift towards it
       const double len = std::hypot(tx_[i], tz_[i]);
       if (const double towards = len > 0.0 ? (dx * tx_[i] + dz * tz_[i]) / len : 0.0; towards > 0.0) {
         dx -= towards * tx_[i] / len;

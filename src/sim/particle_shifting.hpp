@@ -12,9 +12,10 @@
 //   Optimised: for every particle within one kernel support of a free-surface particle, the optimised
 //              particle shifting of Khayyer, Gotoh & Shimizu (2017a), which keeps the particles next
 //              to the surface from being pushed through it.
-// Near a wall the part of the shift towards it is dropped (`keep_off_walls`): where the fluid's lattice
-// stands further from the wall than the wall's own spacing (a porous lattice over a bottom wall), C dips
-// next to the wall and the unguarded shift carries particles into and through it.
+// Within `wall_distance` l0 of a wall particle the part of the shift towards the walls is dropped: where
+// the fluid's lattice stands further from a wall than the wall's own spacing (a porous lattice over a
+// bottom wall), C dips next to the wall and the unguarded shift carries particles into and through it.
+// Further out the shift is free both ways, so that the guard does not ratchet particles off the walls.
 // After the shift, every field f = u, w, p, rho is carried to the new position to first order,
 // f_a += delta r_a . grad f_a, with grad f_a = sum_b V_b (f_b - f_a) grad_a W_ab.
 #include <string_view>
@@ -31,7 +32,7 @@ struct ShiftingSpec {
   double coefficient = 2.0;            // A of D = A h U dt (Skillen et al. 2013)
   double max_shift = 0.2;              // largest shift per step, in particle spacings
   double surface_concentration = 0.8;  // C_a below which a particle lies on the free surface
-  bool keep_off_walls = true;          // drop the part of a shift towards the walls a particle sees
+  double wall_distance = 0.75;         // within this many l0 of a wall particle, no shift towards the walls
 };
 
 class ParticleShifting final : public Fix {
@@ -54,8 +55,9 @@ class ParticleShifting final : public Fix {
   double last_time_ = 0.0;  // the time at the end of the previous step: dt = time - last_time_
   std::size_t surface_count_ = 0;
   // Per particle: C, grad C, grad u, grad w, grad p, grad rho, the wall part of grad C (towards the
-  // walls), the surface normal (unnormalised), volume, and the surface flags.
-  std::vector<double> c_, cx_, cz_, ux_, uz_, wx_, wz_, px_, pz_, rx_, rz_, tx_, tz_, nx_, nz_, volume_;
+  // walls), the surface normal (unnormalised), volume, the squared distance to the nearest wall
+  // particle, and the surface flags.
+  std::vector<double> c_, cx_, cz_, ux_, uz_, wx_, wz_, px_, pz_, rx_, rz_, tx_, tz_, nx_, nz_, volume_, wall_r2_;
   std::vector<char> surface_, near_surface_;
 };
 
