@@ -12,10 +12,10 @@
 //   Optimised: for every particle within one kernel support of a free-surface particle, the optimised
 //              particle shifting of Khayyer, Gotoh & Shimizu (2017a), which keeps the particles next
 //              to the surface from being pushed through it.
-// Within `wall_distance` l0 of a wall particle the part of the shift towards the walls is dropped: where
-// the fluid's lattice stands further from a wall than the wall's own spacing (a porous lattice over a
-// bottom wall), C dips next to the wall and the unguarded shift carries particles into and through it.
-// Further out the shift is free both ways, so that the guard does not ratchet particles off the walls.
+// Within `wall_distance` l0 of a wall particle the part of the shift towards the walls is dropped: fluid
+// crowded beside a wall (the porous inflow zone where the fluid stalls beside the dummies) spreads
+// towards it as well as away, and nothing in -D grad C stops it at the wall. Further out the shift is
+// free both ways, so that the guard does not ratchet particles off the walls.
 // After the shift, every field f = u, w, p, rho is carried to the new position to first order,
 // f_a += delta r_a . grad f_a, with grad f_a = sum_b V_b (f_b - f_a) grad_a W_ab.
 #include <string_view>
