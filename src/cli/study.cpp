@@ -84,7 +84,6 @@ std::optional<study::Job> run_job(const study::Variant& v, const study::Study& s
   return job;
 }
 
-// The lines of a TOML text that are not comments.
 // The parameters of a resolved.toml without its comments: the comment lines and the "  # default" mark
 // (a value read back from a resolved file counts as given).
 std::string without_comments(const std::string& text) {
