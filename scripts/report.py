@@ -165,6 +165,9 @@ def verdict(run):
         (mark(below(error, DISCHARGE_LIMIT)), "Discharge",
          f"q at $X_m$ = {fmt(run.get('flow.discharge_x_m'), '.4f')} m²/s against q = Q/W = "
          f"{run.unit_discharge():.4f} m²/s: error {percent(error, '+.2f')}", f"< {DISCHARGE_LIMIT:.0%}"),
+        ("–", "Surface", surface_text(run),
+         "parallel to the bed (H_ow adjusted until it is, Section 5.1)"),
+        ("–", "Depth", depth_text(run), "not stated; the paper's H_ow was 90-100 % of it"),
         (mark(below(mass, MASS_LIMIT)), "Mass balance",
          f"largest \\|mass balance\\| / fluid mass = {fmt(mass, '.2e')}", f"< {MASS_LIMIT:.0e}"),
         ("–", "Pressure noise", f"RMS of p − p_hydrostatic = {percent(run.get('noise.pressure'))} of "
@@ -174,6 +177,24 @@ def verdict(run):
          "none in the paper"),
     ]
     return table(("", "Check", "This run", "Paper's criterion"), rows)
+
+
+def surface_text(run):
+    """The time-mean surface's fall over the measuring zone against the bed slope."""
+    fall, slope, bed = (run.get(f"flow.{k}") for k in ("surface_fall", "surface_slope", "bed_slope"))
+    if fall is None or slope is None:
+        return "n/a"
+    text = f"falls {fall * 1e3:.1f} mm from $X_l$ to $X_r$: slope {slope:.2g} relative to the bed"
+    return text + (f", {slope / bed:.2g} times the bed slope $S_0$ = {bed:.2g}" if bed else "")
+
+
+def depth_text(run):
+    """The depth at X_m against the experiment's (Table 1)."""
+    depth, measured = run.get("flow.depth"), run.get("flow.experiment_depth")
+    if depth is None or not measured:
+        return "n/a"
+    return (f"$z_{{ws}} - z_b$ at $X_m$ = {depth:.4f} m, {depth / measured:.0%} of the experiment's "
+            f"{measured:.4f} m (Table 1)")
 
 
 def largest_mass_imbalance(run):

@@ -2,7 +2,8 @@
 // and the imaginary-wall outflow: it reaches a steady state, the discharge through the measuring section X_m is the
 // inflow's q = Q / B_w within 5 %, and the fluid mass held equals the mass at the start plus what came in less what
 // went out, to round-off, at every diagnostics time (issue 4's CI run). The same with the incompressible scheme, whose
-// pressure noise must be at most a fifth of WCSPH's (issue 5, item 5, at this coarse resolution).
+// pressure noise must be at most a fifth of WCSPH's (issue 5, item 5, at this coarse resolution), and whose
+// automatic wall makes the surface parallel to the bed.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -121,6 +122,17 @@ TEST(VerificationOpenChannel, IsphDischargeAndMassBalance) {
               r.worst_balance);
   EXPECT_LT(std::abs(r.analysis.discharge_error), 0.05);
   EXPECT_LT(r.worst_balance, 1e-12);
+}
+
+// Item 3 of issue 4: the automatic wall height adjusts until the surface over the measuring zone is parallel to
+// the bed. In the model's frame the bed is level, so the surface's slope must be small against the bed slope S0
+// itself: within S0 of level (the surface falls less over the zone than the bed does).
+TEST(VerificationOpenChannel, IsphAutomaticWallMakesTheSurfaceParallelToTheBed) {
+  const auto& a = isph_channel().analysis;
+  std::printf("surface falls %.2f mm over the zone: slope %.3g, bed slope %.3g; H_ow %.4f m\n", 1e3 * a.surface_fall,
+              a.surface_slope, a.bed_slope, a.wall_height);
+  EXPECT_GT(a.bed_slope, 0.0);
+  EXPECT_LT(std::abs(a.surface_slope), a.bed_slope);
 }
 
 TEST(VerificationOpenChannel, IsphPressureNoiseIsAtMostAFifthOfWcsphs) {

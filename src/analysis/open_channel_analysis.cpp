@@ -310,6 +310,10 @@ OpenChannelAnalysis analyse_open_channel(const fs::path& run, const OpenChannelA
   for (std::size_t col = 0; col < grid.x.size(); ++col) surfaces[col] = surface_sum[col] / n;
   a.z_ws = surfaces[col_m];
   a.depth = a.z_ws - a.z_b;
+  a.experiment_depth = spec.z_ws - a.z_b;
+  a.surface_fall = surfaces[col_l] - surfaces[col_r];
+  a.surface_slope = a.surface_fall / (a.x_r - a.x_l);
+  a.bed_slope = c.real("fluid.bed_slope");
   std::vector<double> disc;
   for (std::size_t k = 0; k < a.time.size(); ++k)
     if (a.time[k] >= a.window_start - 1e-9 && a.time[k] <= a.window_end + 1e-9) disc.push_back(a.discharge_series[k]);
@@ -441,10 +445,10 @@ void write_open_channel_analysis(const fs::path& run, const OpenChannelAnalysis&
   t += fmt::format("\n[uniformity]\nubar_x_l = {}\nubar_x_m = {}\nubar_x_r = {}\ndifference = {}\nuniform = {}\n",
                    value(a.ubar_x_l), value(a.ubar_x_m), value(a.ubar_x_r), value(a.uniformity), a.uniform);
   t += fmt::format(
-      "\n[flow]\ndepth = {}\ndischarge_x_m = {}\ndischarge_in = {}\ndischarge_error = {}\nwall_height = {}\nu_star = "
-      "{}\n",
-      value(a.depth), value(a.discharge_x_m), value(a.discharge_in), value(a.discharge_error), value(a.wall_height),
-      value(a.u_star));
+      "\n[flow]\ndepth = {}\nexperiment_depth = {}\nsurface_fall = {}\nsurface_slope = {}\nbed_slope = {}\n"
+      "discharge_x_m = {}\ndischarge_in = {}\ndischarge_error = {}\nwall_height = {}\nu_star = {}\n",
+      value(a.depth), value(a.experiment_depth), value(a.surface_fall), value(a.surface_slope), value(a.bed_slope),
+      value(a.discharge_x_m), value(a.discharge_in), value(a.discharge_error), value(a.wall_height), value(a.u_star));
   if (a.log_law_ok)
     t += fmt::format("\n[log_law]\nz_d = {}\nrelative_z_d = {}\nu_star = {}\nr2 = {}\npoints = {}\n",
                      value(a.log_law.z_d), value(a.log_law.relative_z_d), value(a.log_law.u_star), value(a.log_law.r2),
@@ -490,6 +494,10 @@ std::string describe(const OpenChannelAnalysis& a) {
       "  depth {:.4f} m (z_ws = {:.4f} m), discharge at X_m {:.5f} m^2/s against q = {:.5f} ({}), "
       "H_ow = {:.4f} m\n",
       a.depth, a.z_ws, a.discharge_x_m, a.discharge_in, pct(a.discharge_error), a.wall_height);
+  s += fmt::format(
+      "  surface falls {:.1f} mm from X_l to X_r (slope {:.2g}, the bed's {:.2g}); depth {:.0f} % of the "
+      "experiment's {:.4f} m\n",
+      1e3 * a.surface_fall, a.surface_slope, a.bed_slope, 100.0 * a.depth / a.experiment_depth, a.experiment_depth);
   if (a.log_law_ok)
     s += fmt::format("  log law: (z_d - z_t)/Delta_s = {:.3f}, u* = {:.4f} m/s, R^2 = {:.4f}\n", a.log_law.relative_z_d,
                      a.log_law.u_star, a.log_law.r2);

@@ -5,6 +5,8 @@
 //   - per snapshot at X_m: the water depth z_ws - z_b, the discharge q (the integral of the smoothed
 //     flux sum_b (m_b / rho_b) u_b W over the column, which counts the mass carried whatever the
 //     particles' nominal volumes add up to) and the depth-averaged velocity q / (z_ws - z_b);
+//   - the time-mean surface's fall over the zone, against the bed slope, and the depth against the
+//     experiment's (the paper's test of the wall height H_ow, Section 5.1);
 //   - steadiness: the means of depth and depth-averaged velocity at X_m over consecutive 5 s blocks
 //     changing by less than 2 % from some time on (reported as that time); uniformity: the depth-averaged time-mean
 //     velocity at X_l, X_m and X_r within 2 % of their mean;
@@ -57,6 +59,12 @@ struct OpenChannelAnalysis {
   // Flow.
   double depth = 0.0, discharge_x_m = 0.0, discharge_in = 0.0, discharge_error = 0.0, wall_height = 0.0;
   double u_star = 0.0;
+  // The paper's test of H_ow (Section 5.1): the surface parallel to the bed and the depth near the
+  // experiment's. In the model's frame the bed is level (gravity is tilted by S0), so a surface parallel to
+  // the bed is level: surface_fall is the time-mean z_ws(X_l) - z_ws(X_r), surface_slope that over
+  // X_r - X_l, to be read against bed_slope S0.
+  double experiment_depth = 0.0;  // Table 1's z_ws - z_b
+  double surface_fall = 0.0, surface_slope = 0.0, bed_slope = 0.0;
   // Fits and errors (ok false when the fit could not be made; message says why).
   LogLawFit log_law;
   bool log_law_ok = false;
