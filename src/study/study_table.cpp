@@ -39,6 +39,8 @@ const std::vector<Source>& sources() {
       {"steady_from [s]", "analysis/summary.toml", "steadiness.steady_from"},
       {"uniformity [-]", "analysis/summary.toml", "uniformity.difference"},
       {"depth [m]", "analysis/summary.toml", "flow.depth"},
+      {"experiment_depth [m]", "analysis/summary.toml", "flow.experiment_depth"},
+      {"surface_fall [m]", "analysis/summary.toml", "flow.surface_fall"},
       {"discharge_error [-]", "analysis/summary.toml", "flow.discharge_error"},
       {"wall_height [m]", "analysis/summary.toml", "flow.wall_height"},
       {"pressure_noise [-]", "analysis/summary.toml", "noise.pressure"},
