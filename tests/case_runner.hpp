@@ -29,10 +29,13 @@ inline CaseRun run_case(const std::string& name, const std::vector<std::string>&
   plan.probes.clear();
   Runner runner(*r.setup.state, *r.setup.scheme, plan, log);
   PressureScheme& scheme = *r.setup.scheme;
-  runner.add_observer({"", {}, [&](const SimState& s) {
+  runner.add_observer({"",
+                       {},
+                       [&](const SimState& s) {
                          observe(s, scheme);
                          return std::vector<double>{};
-                       }});
+                       },
+                       {}});
   r.summary = runner.run(r.setup.end_time, false);
   return r;
 }

@@ -1,6 +1,6 @@
 // The porous inflow and the imaginary-wall outflow (boundaries/): particle bookkeeping (no particle
-// lost or duplicated, the mass let in and out counted exactly) and Eq. (8)'s force against the
-// continuum limit of a half-plane of imaginary particles.
+// lost or duplicated, the mass let in and out counted exactly), Eq. (8)'s force against the
+// continuum limit of a half-plane of imaginary particles, and the automatic wall height's controller.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -9,6 +9,7 @@
 #include <set>
 #include <utility>
 
+#include "analysis/water_level.hpp"
 #include "boundaries/imaginary_wall.hpp"
 #include "boundaries/porous_inflow.hpp"
 #include "sim/state.hpp"
@@ -201,6 +202,82 @@ TEST(ImaginaryWallOutflow, ForceFadesToZeroAtTheOutletAndBeyondTwoSmoothingLengt
   EXPECT_EQ(wall_force(2.5 * h, 2000.0).ax, 0.0);
   EXPECT_EQ(wall_force(-0.1 * h, 2000.0).ax, 0.0);  // past the line: leaving
   EXPECT_NEAR(wall_force(0.5 * h, 4000.0).ax, 2.0 * wall_force(0.5 * h, 2000.0).ax, 1e-12);
+}
+
+// The automatic wall height (outflow.control = "auto"): every `interval` seconds the wall rises by
+// `gain` times the surface's drop from X_l to X_r; it freezes once the drop and the change of depth at
+// X_m have stayed under `tolerance` for `settle` adjustments in a row, or at `spin_up`.
+// Water at rest on a flat bottom, 0.3 m long: `rows` rows everywhere, one fewer from x = 0.15 m on
+// (a step in the surface between X_l and X_r), fixed particles only (nothing moves).
+gs::SimState pool(bool step) {
+  gs::ParticleSet ps;
+  for (int i = 0; i < 30; ++i) {
+    const int rows = step && i >= 15 ? 9 : 10;
+    for (int j = 1; j <= rows; ++j) ps.add(gs::Kind::Fluid, (i + 0.5) * l0, j * l0, rho0 * l0 * l0, rho0);
+  }
+  auto state = make_state(std::move(ps));
+  state.neighbours.build(state.particles, state.domain);
+  return state;
+}
+
+gs::OutflowSpec controlled_wall(double spin_up = 100.0) {
+  gs::OutflowSpec spec{0.3, 0.0, 0.1, l0, 3, gs::OutflowControl{}};
+  spec.control->x_l = 0.05;
+  spec.control->x_m = 0.15;
+  spec.control->x_r = 0.25;
+  spec.control->interval = 1.0;
+  spec.control->spin_up = spin_up;
+  return spec;
+}
+
+// Advances the clock to the next adjustment and lets the wall adjust.
+void adjust_at(gs::ImaginaryWallOutflow& wall, gs::SimState& state, double t) {
+  state.time = t;
+  wall.end_of_step(state);
+}
+
+TEST(ImaginaryWallOutflow, AutomaticWallRisesByTheGainTimesTheSurfaceDrop) {
+  auto state = pool(true);
+  const double drop = gs::water_level(state, 0.05, 0.0) - gs::water_level(state, 0.25, 0.0);
+  EXPECT_NEAR(drop, l0, 0.1 * l0) << "the step lowers the surface by about a row";
+  gs::ImaginaryWallOutflow wall(controlled_wall());
+  adjust_at(wall, state, 0.5);
+  EXPECT_EQ(wall.wall_height(), 0.1) << "no adjustment before the first interval";
+  adjust_at(wall, state, 1.0);
+  EXPECT_NEAR(wall.wall_height(), 0.1 + 0.5 * drop, 1e-12);
+  adjust_at(wall, state, 2.0);
+  EXPECT_NEAR(wall.wall_height(), 0.1 + 2 * 0.5 * drop, 1e-12);
+  EXPECT_FALSE(wall.frozen()) << "a falling surface is not level";
+}
+
+TEST(ImaginaryWallOutflow, AutomaticWallFreezesAfterSettleLevelAdjustments) {
+  auto state = pool(false);
+  gs::ImaginaryWallOutflow wall(controlled_wall());
+  // The first adjustment has no earlier depth to compare with; the next `settle` = 3 count.
+  for (int k = 1; k <= 3; ++k) {
+    adjust_at(wall, state, k);
+    EXPECT_FALSE(wall.frozen()) << "adjustment " << k;
+  }
+  adjust_at(wall, state, 4.0);
+  EXPECT_TRUE(wall.frozen());
+  EXPECT_EQ(wall.frozen_at(), 4.0);
+  EXPECT_NEAR(wall.wall_height(), 0.1, 1e-9) << "a level surface leaves the wall where it is";
+  adjust_at(wall, state, 5.0);
+  EXPECT_EQ(wall.frozen_at(), 4.0) << "frozen stays frozen";
+}
+
+TEST(ImaginaryWallOutflow, AutomaticWallFreezesAtTheEndOfTheSpinUpLevelOrNot) {
+  auto state = pool(true);
+  gs::ImaginaryWallOutflow wall(controlled_wall(2.5));
+  adjust_at(wall, state, 1.0);
+  adjust_at(wall, state, 2.0);
+  EXPECT_FALSE(wall.frozen());
+  adjust_at(wall, state, 3.0);
+  EXPECT_TRUE(wall.frozen());
+  EXPECT_EQ(wall.frozen_at(), 3.0);
+  const double height = wall.wall_height();
+  adjust_at(wall, state, 4.0);
+  EXPECT_EQ(wall.wall_height(), height) << "no adjustment once frozen";
 }
 
 }  // namespace

@@ -1,6 +1,9 @@
 #include "analysis/open_channel_series.hpp"
 
+#include <fmt/format.h>
+
 #include <cmath>
+#include <memory>
 #include <stdexcept>
 
 #include "analysis/water_level.hpp"
@@ -51,6 +54,24 @@ Observer open_channel_observer(const SimState& state, const OpenChannelGeometry&
                                water_level(s, g.x_r, outflow->spec().z_b),
                                section_discharge(s.particles, g.x_m, width)};
   };
+  // The controlled wall's freeze (issue 4, item 3: the value it found, and whether the surface was level).
+  if (outflow->spec().control) {
+    auto told = std::make_shared<bool>(false);
+    o.note = [=](const SimState&) {
+      if (*told || !outflow->frozen()) return std::string();
+      *told = true;
+      const auto& surface = outflow->surface();
+      const OutflowControl& c = *outflow->spec().control;
+      const double fall = surface[0] - surface[2];
+      const bool level = std::abs(fall) < c.tolerance;
+      return fmt::format(
+          "imaginary wall: H_ow frozen at {:.4f} m at t = {:.4g} s ({}); the surface fell {:.1f} mm from X_l to X_r "
+          "at the last adjustment{}",
+          outflow->wall_height(), outflow->frozen_at(),
+          outflow->frozen_at() >= c.spin_up ? "end of the spin-up" : "surface level and depth steady", 1e3 * fall,
+          level ? "" : fmt::format(", more than the tolerance of {:.1f} mm: not level", 1e3 * c.tolerance));
+    };
+  }
   return o;
 }
 

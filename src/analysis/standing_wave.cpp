@@ -24,9 +24,12 @@ StandingWaveTheory standing_wave_theory(double L, double H, double A, double g, 
 
 Observer standing_wave_observer(double length) {
   const double left = gauge_fraction * length, right = (1.0 - gauge_fraction) * length;
-  return {"standing_wave.csv", {"surface_left [m]", "surface_right [m]"}, [=](const SimState& s) {
+  return {"standing_wave.csv",
+          {"surface_left [m]", "surface_right [m]"},
+          [=](const SimState& s) {
             return std::vector<double>{water_level(s, left, 0.0), water_level(s, right, 0.0)};
-          }};
+          },
+          {}};
 }
 
 namespace {

@@ -351,10 +351,13 @@ CaseSetup set_up(const config::CaseFile& c) {
   }
   if (type == "standing_wave") s.observers.push_back(standing_wave_observer(c.real("geometry.tank_length")));
   if (type == "dam_break")
-    s.observers.push_back({"front.csv", {"front [m]", "column_height [m]"}, [](const SimState& st) {
+    s.observers.push_back({"front.csv",
+                           {"front [m]", "column_height [m]"},
+                           [](const SimState& st) {
                              const auto f = dam_break_front(st);
                              return std::vector<double>{f.front, f.column_height};
-                           }});
+                           },
+                           {}});
   return s;
 }
 

@@ -108,6 +108,9 @@ RunSummary Runner::run(double end_time, bool progress_on_terminal) {
   auto record = [&] {
     loop.recorded_at = state_.time;
     out.record(state_, loop.last_dt);
+    for (const auto& o : observers_)
+      if (o.note)
+        if (const std::string text = o.note(state_); !text.empty()) log_.line(text);
   };
   auto snapshot = [&] { out.snapshot(state_, scheme_); };
   if (resume_from_.empty()) {

@@ -32,6 +32,8 @@ struct Observer {
   std::string file;                  // CSV name in the run folder, e.g. "front.csv"
   std::vector<std::string> columns;  // after "time [s]"
   std::function<std::vector<double>(const SimState&)> measure;
+  // Optional: called at the same times; a non-empty text is written to the run's log (an event, once).
+  std::function<std::string(const SimState&)> note;
 };
 
 struct RunSummary {
