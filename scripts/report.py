@@ -184,7 +184,8 @@ def surface_text(run):
     fall, slope, bed = (run.get(f"flow.{k}") for k in ("surface_fall", "surface_slope", "bed_slope"))
     if fall is None or slope is None:
         return "n/a"
-    text = f"falls {fall * 1e3:.1f} mm from $X_l$ to $X_r$: slope {slope:.2g} relative to the bed"
+    text = (f"{'rises' if fall < 0 else 'falls'} {abs(fall) * 1e3:.1f} mm from $X_l$ to $X_r$: slope "
+            f"{slope:.2g} relative to the bed")
     return text + (f", {slope / bed:.2g} times the bed slope $S_0$ = {bed:.2g}" if bed else "")
 
 

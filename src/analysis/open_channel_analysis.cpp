@@ -495,9 +495,10 @@ std::string describe(const OpenChannelAnalysis& a) {
       "H_ow = {:.4f} m\n",
       a.depth, a.z_ws, a.discharge_x_m, a.discharge_in, pct(a.discharge_error), a.wall_height);
   s += fmt::format(
-      "  surface falls {:.1f} mm from X_l to X_r (slope {:.2g}, the bed's {:.2g}); depth {:.0f} % of the "
+      "  surface {} {:.1f} mm from X_l to X_r (slope {:.2g}, the bed's {:.2g}); depth {:.0f} % of the "
       "experiment's {:.4f} m\n",
-      1e3 * a.surface_fall, a.surface_slope, a.bed_slope, 100.0 * a.depth / a.experiment_depth, a.experiment_depth);
+      a.surface_fall < 0.0 ? "rises" : "falls", 1e3 * std::abs(a.surface_fall), a.surface_slope, a.bed_slope,
+      100.0 * a.depth / a.experiment_depth, a.experiment_depth);
   if (a.log_law_ok)
     s += fmt::format("  log law: (z_d - z_t)/Delta_s = {:.3f}, u* = {:.4f} m/s, R^2 = {:.4f}\n", a.log_law.relative_z_d,
                      a.log_law.u_star, a.log_law.r2);
