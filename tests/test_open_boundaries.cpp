@@ -260,6 +260,7 @@ TEST(ImaginaryWallOutflow, AutomaticWallFreezesAfterSettleLevelAdjustments) {
   }
   adjust_at(wall, state, 4.0);
   EXPECT_TRUE(wall.frozen());
+  EXPECT_TRUE(wall.froze_level());
   EXPECT_EQ(wall.frozen_at(), 4.0);
   EXPECT_NEAR(wall.wall_height(), 0.1, 1e-9) << "a level surface leaves the wall where it is";
   adjust_at(wall, state, 5.0);
@@ -274,6 +275,7 @@ TEST(ImaginaryWallOutflow, AutomaticWallFreezesAtTheEndOfTheSpinUpLevelOrNot) {
   EXPECT_FALSE(wall.frozen());
   adjust_at(wall, state, 3.0);
   EXPECT_TRUE(wall.frozen());
+  EXPECT_FALSE(wall.froze_level());
   EXPECT_EQ(wall.frozen_at(), 3.0);
   const double height = wall.wall_height();
   adjust_at(wall, state, 4.0);

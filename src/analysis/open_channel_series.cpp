@@ -62,14 +62,16 @@ Observer open_channel_observer(const SimState& state, const OpenChannelGeometry&
       *told = true;
       const auto& surface = outflow->surface();
       const OutflowControl& c = *outflow->spec().control;
-      const double fall = surface[0] - surface[2];
-      const bool level = std::abs(fall) < c.tolerance;
       return fmt::format(
           "imaginary wall: H_ow frozen at {:.4f} m at t = {:.4g} s ({}); the surface fell {:.1f} mm from X_l to X_r "
-          "at the last adjustment{}",
+          "at the last adjustment",
           outflow->wall_height(), outflow->frozen_at(),
-          outflow->frozen_at() >= c.spin_up ? "end of the spin-up" : "surface level and depth steady", 1e3 * fall,
-          level ? "" : fmt::format(", more than the tolerance of {:.1f} mm: not level", 1e3 * c.tolerance));
+          outflow->froze_level()
+              ? fmt::format("surface level and depth steady within {:.1f} mm for {} adjustments", 1e3 * c.tolerance,
+                            c.settle)
+              : fmt::format("end of the spin-up, before the surface was level and the depth steady within {:.1f} mm",
+                            1e3 * c.tolerance),
+          1e3 * (surface[0] - surface[2]));
     };
   }
   return o;

@@ -63,6 +63,9 @@ class ImaginaryWallOutflow final : public Fix {
   [[nodiscard]] bool frozen() const { return !spec_.control || frozen_; }
   // When the controlled wall froze (negative while it is still adjusted).
   [[nodiscard]] double frozen_at() const { return frozen_at_; }
+  // Whether it froze because the surface was level and the depth steady for `settle` adjustments in a
+  // row (false when the spin-up ended first, or before it froze).
+  [[nodiscard]] bool froze_level() const { return spec_.control && steady_ >= spec_.control->settle; }
   [[nodiscard]] double mass_out() const { return mass_out_; }
   [[nodiscard]] std::size_t particles_out() const { return count_out_; }
   // The water surface at X_l, X_m, X_r of the last adjustment (controlled walls only; NaN before the first).
