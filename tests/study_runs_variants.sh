@@ -2,7 +2,8 @@
 # `gravelsph study` on a tiny study (two variants of the standing wave, a few steps each): the table
 # has both rows with the expected columns, the report exists, a second invocation runs nothing and
 # one with other parameters refuses the earlier runs' folders.
-# A failing variant is marked failed and does not stop the other; --only selects variants by name.
+# A failing variant is marked failed and does not stop the other; --only selects variants by name and
+# --threads sets the threads of each run.
 # A study interrupted with SIGINT while its run writes checkpoints resumes that run.
 #   tests/study_runs_variants.sh GRAVELSPH SOURCE_DIR
 set -euo pipefail
@@ -84,13 +85,16 @@ grep -q "^isph,finished," "$work/broken/table.csv" || fail "the other variant di
 echo "failed variant marked failed, the other finished"
 
 # --only runs the variants whose names contain the text; the table still lists the others.
-"$gravelsph" study "$work/tiny.toml" --out "$work/only" --only is > /dev/null 2> "$work/only.err" ||
+"$gravelsph" study "$work/tiny.toml" --out "$work/only" --only is --threads 2 > /dev/null 2> "$work/only.err" ||
   { cat "$work/only.err"; fail "the study with --only failed"; }
 grep -q "^isph,finished," "$work/only/table.csv" || fail "--only is: isph did not run: $(cat "$work/only/table.csv")"
 grep -q "^wcsph,new," "$work/only/table.csv" || fail "--only is: wcsph should be listed, not run: $(cat "$work/only/table.csv")"
 [ ! -d "$work/only/wcsph" ] || fail "--only is: wcsph has a run folder"
 refused "$work/none.err" "no variant" "--only matching no variant" "$work/tiny.toml" --out "$work/only" --only nothing
 echo "--only: selected variant run, the other listed"
+grep -q "at once with 2 threads each" "$work/only.err" || fail "--threads 2: not two threads a run: $(cat "$work/only.err")"
+grep -q "^threads = 2$" "$work/only/isph/summary.toml" || fail "--threads 2: the run did not use 2 threads: $(grep threads "$work/only/isph/summary.toml")"
+echo "--threads: the run used 2 threads"
 
 # Interrupted after its first checkpoint, the run is resumed by the next invocation.
 cat > "$work/long.toml" <<TOML

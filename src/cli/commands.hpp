@@ -23,7 +23,8 @@ int report(const AnalyseOptions& options);
 struct StudyOptions {
   std::string file;                    // the study file (TOML)
   std::string out;                     // study folder; empty: runs/<study.name>
-  int jobs = 0;                        // runs at once; 0: the cores over the study's threads per run
+  int jobs = 0;                        // runs at once; 0: the cores over the threads per run
+  int threads = 0;                     // OpenMP threads of each run; 0: the study file's (study.threads)
   std::vector<std::string> overrides;  // --set for every variant, after the study's own
   std::vector<std::string> only;       // run only the variants whose names contain one of these; empty: all
 };

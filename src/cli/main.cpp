@@ -5,7 +5,7 @@
 //   gravelsph column CASE [--discharge q] [--out FILE] [--cells N]
 //   gravelsph analyse RUN [--reference CSV] [--from T0] [--to T1]
 //   gravelsph report RUN [--reference CSV] [--from T0] [--to T1]
-//   gravelsph study STUDY [--out DIR] [--jobs N] [--set key=value]...
+//   gravelsph study STUDY [--out DIR] [--jobs N] [--threads N] [--only TEXT]... [--set key=value]...
 //   gravelsph params      (the parameter reference, Markdown)
 #include <fmt/format.h>
 #include <omp.h>
@@ -338,6 +338,8 @@ int main(int argc, char** argv) {
   study_cmd->add_option("STUDY", study_options.file, "study file (TOML)")->required()->check(CLI::ExistingFile);
   study_cmd->add_option("--out", study_options.out, "study folder (default runs/<study.name>)");
   study_cmd->add_option("--jobs", study_options.jobs, "runs at once (default: the cores over the threads per run)")
+      ->check(CLI::PositiveNumber);
+  study_cmd->add_option("--threads", study_options.threads, "OpenMP threads of each run (default: the study file's)")
       ->check(CLI::PositiveNumber);
   study_cmd->add_option("--set", study_options.overrides,
                         "override a case parameter of every variant: section.key=value (TOML value)");

@@ -61,10 +61,10 @@ struct VariantState {
 };
 
 // The job that brings a variant's run folder to its end, if any.
-std::optional<study::Job> run_job(const study::Variant& v, const study::Study& s, study::RunStatus status,
+std::optional<study::Job> run_job(const study::Variant& v, int threads_per_run, study::RunStatus status,
                                   const fs::path& dir) {
   const fs::path folder = dir / v.name, log = dir / "logs" / (v.name + ".log");
-  const std::string threads = std::to_string(s.threads);
+  const std::string threads = std::to_string(threads_per_run);
   switch (status) {
     case study::RunStatus::Finished:
     case study::RunStatus::Failed:
@@ -121,7 +121,8 @@ int study(const StudyOptions& o) {
   const fs::path dir = o.out.empty() ? fs::path("runs") / s.name : fs::path(o.out);
   fs::create_directories(dir / "logs");
   const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  const int jobs = o.jobs > 0 ? o.jobs : std::max(1, cores / s.threads);
+  const int threads = o.threads > 0 ? o.threads : s.threads;
+  const int jobs = o.jobs > 0 ? o.jobs : std::max(1, cores / threads);
 
   const auto selected = [&](const study::Variant& v) {
     return o.only.empty() || std::any_of(o.only.begin(), o.only.end(), [&](const std::string& text) {
@@ -140,10 +141,10 @@ int study(const StudyOptions& o) {
     st.before = study::run_status(folder);
     st.status = study::to_string(st.before);
     if (!selected(v)) continue;
-    if (auto job = run_job(v, s, st.before, dir)) to_run.push_back(std::move(*job));
+    if (auto job = run_job(v, threads, st.before, dir)) to_run.push_back(std::move(*job));
   }
   say(s.name, fmt::format("{} variants, {} to run, {} at once with {} thread{} each, in {}", s.variants.size(),
-                          to_run.size(), jobs, s.threads, s.threads == 1 ? "" : "s", dir.string()));
+                          to_run.size(), jobs, threads, threads == 1 ? "" : "s", dir.string()));
   for (const auto& v : s.variants)
     if (!selected(v))
       say(s.name, fmt::format("{}: {}, not selected by --only", v.name, state[v.name].status));
