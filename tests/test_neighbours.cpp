@@ -2,9 +2,13 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <random>
 #include <set>
+#include <vector>
 
+#include "equations/pair_loop.hpp"
+#include "kernel/kernel.hpp"
 #include "neighbours/neighbour_list.hpp"
 
 namespace {
@@ -63,7 +67,56 @@ PairSet listed(const gs::NeighbourList& nl, const gs::ParticleSet& ps) {
   return s;
 }
 
+// Records the pairs the pair loop hands the equations, by their first particle (one thread each).
+struct PairKernelValues {
+  static constexpr bool needs_W = true;
+  struct Acc {};
+  std::vector<std::vector<gs::Pair>> pairs_of;
+  Acc begin(std::uint32_t) const { return {}; }
+  void interact(Acc&, const gs::Pair& pr) { pairs_of[pr.a].push_back(pr); }
+  void finish(std::uint32_t, const Acc&) {}
+};
+
+// With scaled smoothing lengths the loop builds each pair's kernel from 1/h and 1/r of one division: its W
+// and F are those of a kernel made directly with h_ab = h (s_a + s_b)/2, coincident particles included.
+template <class Kernel>
+void expect_pair_kernel_of_mean_smoothing_length() {
+  auto ps = random_particles(600, 0.5, 0.3, 7);
+  std::mt19937_64 rng(8);
+  std::uniform_real_distribution<double> porosity(0.15, 1.0);
+  for (std::size_t i = 0; i < ps.size(); ++i) ps.phi[i] = porosity(rng);
+  ps.add(gs::Kind::Fluid, ps.x[0], ps.z[0], 1.0, 1000.0, ps.phi[0]);  // on top of particle 0
+  const double h = 0.012, max_scale = 1.0 / std::sqrt(0.22);
+  gs::NeighbourList nl(2.0 * h, 0.1);
+  nl.scale_smoothing_with_porosity(max_scale);
+  nl.build(ps, gs::Domain{});
+  PairKernelValues values{std::vector<std::vector<gs::Pair>>(ps.size())};
+  gs::for_each_pair(nl, ps, gs::Domain{}, Kernel(h), values);
+  std::vector<gs::Pair> pairs;
+  for (const auto& of_a : values.pairs_of) pairs.insert(pairs.end(), of_a.begin(), of_a.end());
+  ASSERT_GT(pairs.size(), 1000u);
+  int coincident = 0;
+  for (const gs::Pair& pr : pairs) {
+    const double sab = 0.5 * (nl.smoothing_scale()[pr.a] + nl.smoothing_scale()[pr.b]);
+    const Kernel direct(h * sab);
+    const double r = std::sqrt(pr.r2);
+    ASSERT_LT(r, direct.support());
+    EXPECT_NEAR(pr.W, direct.W(r), 1e-12 * direct.W(0.0)) << "r = " << r << ", s_ab = " << sab;
+    EXPECT_NEAR(pr.F, direct.F(r), 1e-12 * std::abs(direct.F(0.0))) << "r = " << r << ", s_ab = " << sab;
+    if (pr.r2 == 0.0) ++coincident;
+  }
+  EXPECT_EQ(coincident, 1);
+}
+
 }  // namespace
+
+TEST(PairLoop, ScaledPairsTakeTheCubicSplineOfTheirMeanSmoothingLength) {
+  expect_pair_kernel_of_mean_smoothing_length<gs::CubicSpline>();
+}
+
+TEST(PairLoop, ScaledPairsTakeTheWendlandKernelOfTheirMeanSmoothingLength) {
+  expect_pair_kernel_of_mean_smoothing_length<gs::WendlandC2>();
+}
 
 TEST(NeighbourList, MatchesBruteForce) {
   auto ps = random_particles(3000, 1.0, 0.5, 1, 0.2);
