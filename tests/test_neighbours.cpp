@@ -77,8 +77,8 @@ struct PairKernelValues {
   void finish(std::uint32_t, const Acc&) {}
 };
 
-// With scaled smoothing lengths the loop builds each pair's kernel from 1/h and 1/r of one division: its W
-// and F are those of a kernel made directly with h_ab = h (s_a + s_b)/2, coincident particles included.
+// With scaled smoothing lengths the loop builds each pair's kernel from 1/h_ab = (1/h) / s_ab: its W and F
+// are those of a kernel made directly with h_ab = h (s_a + s_b)/2, coincident particles included.
 template <class Kernel>
 void expect_pair_kernel_of_mean_smoothing_length() {
   auto ps = random_particles(600, 0.5, 0.3, 7);

@@ -35,18 +35,18 @@ inline VectorShare stress_term(const Side& A, const Side& B, const Stress& ta, c
 
 // The closure's velocity gradient, grad u_a = sum_b V_b (u_b - u_a) (x) L_a grad_a W_ab: exact for a
 // linear velocity field wherever L_a is not the fallback.
-inline void add_velocity_gradient(const Side& A, const Side& B, const CorrectedGradients& g, const PairFactors& f,
-                                  VelocityGradient& ga, VelocityGradient& gb) {
+inline void add_velocity_gradient(const Side& A, const Side& B, const CorrectedGradients& g, VelocityGradient& ga,
+                                  VelocityGradient& gb) {
   const double du = B.u - A.u, dw = B.w - A.w;
-  const PairVolumes v = pair_volumes(A, B, f);
-  ga.dudx += v.b * du * g.ax;
-  ga.dudz += v.b * du * g.az;
-  ga.dwdx += v.b * dw * g.ax;
-  ga.dwdz += v.b * dw * g.az;
-  gb.dudx += v.a * du * g.bx;
-  gb.dudz += v.a * du * g.bz;
-  gb.dwdx += v.a * dw * g.bx;
-  gb.dwdz += v.a * dw * g.bz;
+  const double va = A.m / (A.rho * A.phi), vb = B.m / (B.rho * B.phi);
+  ga.dudx += vb * du * g.ax;
+  ga.dudz += vb * du * g.az;
+  ga.dwdx += vb * dw * g.ax;
+  ga.dwdz += vb * dw * g.az;
+  gb.dudx += va * du * g.bx;
+  gb.dudz += va * du * g.bz;
+  gb.dwdx += va * dw * g.bx;
+  gb.dwdz += va * dw * g.bz;
 }
 
 // The Taylor-series-consistent pressure gradient (the remedy the paper's Section 3 names, after Khayyer

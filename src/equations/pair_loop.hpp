@@ -10,7 +10,6 @@
 // Kernels and groups are template parameters: the compiler fuses them into one loop with
 // no virtual call per pair. Blocks of the neighbour list are processed even first, odd next,
 // so the writes to b never race (see neighbours/neighbour_list.hpp).
-#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -48,7 +47,6 @@ void for_each_pair(const NeighbourList& nl, const ParticleSet& ps, const Domain&
   const double period_z = domain.periodic_z ? domain.period_z() : 0.0,
                half_period_z = domain.periodic_z ? 0.5 * period_z : std::numeric_limits<double>::infinity();
   const double* scale = nl.smoothing_scale().data();
-  const double r_floor = 1e-12 * kernel.h;
 
   auto run_block = [&](int k) {
     for (std::uint32_t a = blocks[k]; a < blocks[k + 1]; ++a) {
@@ -61,22 +59,19 @@ void for_each_pair(const NeighbourList& nl, const ParticleSet& ps, const Domain&
         double dz = za - z[b];
         if constexpr (Periodic) dz = dz > half_period_z ? dz - period_z : (dz < -half_period_z ? dz + period_z : dz);
         const double r2 = dx * dx + dz * dz;
-        auto interact = [&](const Kernel& k, double r, double inv_r) {
-          Pair pr{a, b, dx, dz, r2, k.F(r, inv_r), 0.0};
+        auto interact = [&](const Kernel& k) {
+          const double r = std::sqrt(r2);
+          Pair pr{a, b, dx, dz, r2, k.F(r), 0.0};
           if constexpr (Group::needs_W) pr.W = k.W(r);
           group.interact(acc, pr);
         };
         if constexpr (Scaled) {
           const double sab = 0.5 * (scale[a] + scale[b]);
           if (r2 >= support2 * sab * sab) continue;  // pairs within the skin only
-          // One division gives both 1/s_ab = r inv and 1/r = s_ab inv (r kept off zero for coincident particles).
-          const double r = std::sqrt(r2), rs = std::max(r, r_floor);
-          const double inv = 1.0 / (sab * rs);
-          interact(Kernel(kernel.h * sab, kernel.inv_h * (rs * inv)), r, sab * inv);
+          interact(Kernel(kernel.h * sab, kernel.inv_h / sab));
         } else {
           if (r2 >= support2) continue;
-          const double r = std::sqrt(r2);
-          interact(kernel, r, 1.0 / r);
+          interact(kernel);
         }
       }
       group.finish(a, acc);

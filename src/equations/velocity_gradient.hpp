@@ -7,18 +7,18 @@
 
 namespace gs {
 
-inline void add_velocity_gradient(const Side& A, const Side& B, const Pair& pr, const PairFactors& f,
-                                  VelocityGradient& ga, VelocityGradient& gb) {
+inline void add_velocity_gradient(const Side& A, const Side& B, const Pair& pr, VelocityGradient& ga,
+                                  VelocityGradient& gb) {
   const double du = B.u - A.u, dw = B.w - A.w, gx = pr.F * pr.dx, gz = pr.F * pr.dz;
-  const PairVolumes v = pair_volumes(A, B, f);
-  ga.dudx += v.b * du * gx;
-  ga.dudz += v.b * du * gz;
-  ga.dwdx += v.b * dw * gx;
-  ga.dwdz += v.b * dw * gz;
-  gb.dudx += v.a * du * gx;
-  gb.dudz += v.a * du * gz;
-  gb.dwdx += v.a * dw * gx;
-  gb.dwdz += v.a * dw * gz;
+  const double va = A.m / (A.rho * A.phi), vb = B.m / (B.rho * B.phi);
+  ga.dudx += vb * du * gx;
+  ga.dudz += vb * du * gz;
+  ga.dwdx += vb * dw * gx;
+  ga.dwdz += vb * dw * gz;
+  gb.dudx += va * du * gx;
+  gb.dudz += va * du * gz;
+  gb.dwdx += va * dw * gx;
+  gb.dwdz += va * dw * gz;
 }
 
 inline void add_to(VelocityGradient& g, const VelocityGradient& d) {

@@ -26,14 +26,12 @@ struct CubicSpline {
     }
     return 0.0;
   }
-  [[nodiscard]] double F(double r) const { return F(r, 1.0 / r); }
-  // With 1/r known (the scaled pair loop has it from the division that gives its 1/h).
-  [[nodiscard]] double F(double r, double inv_r) const {
+  [[nodiscard]] double F(double r) const {
     const double q = r * inv_h;
     if (q < 1.0) return sigma_h2 * (-3.0 + 2.25 * q);
     if (q < 2.0) {
       const double t = 2.0 - q;
-      return -0.75 * sigma_h2 * t * t * h * inv_r;  // 1/q = h/r
+      return -0.75 * sigma_h2 * t * t / q;
     }
     return 0.0;
   }
@@ -60,7 +58,6 @@ struct WendlandC2 {
     const double t = 1.0 - 0.5 * q;
     return q < 2.0 ? -5.0 * sigma_h2 * t * t * t : 0.0;
   }
-  [[nodiscard]] double F(double r, double /*inv_r: not needed*/) const { return F(r); }
 };
 
 enum class KernelType { CubicSpline, WendlandC2 };
