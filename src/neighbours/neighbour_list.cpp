@@ -175,9 +175,9 @@ void NeighbourList::sort_by_cell(ParticleSet& ps, const Domain& domain) {
   // Stable counting sort: particles keep their relative order inside a cell (determinism). Removed
   // particles are left out, so the set shrinks.
   order_.resize(cell_start_.back());
-  std::vector<std::uint32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
+  fill_.assign(cell_start_.begin(), cell_start_.end() - 1);
   for (std::size_t i = 0; i < n; ++i)
-    if (cell_of_[i] != removed) order_[fill[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
+    if (cell_of_[i] != removed) order_[fill_[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
   ps.permute(order_, scratch_);
   cell_of_.resize(order_.size());
   for (std::size_t c = 0; c < ncell; ++c)
@@ -259,8 +259,9 @@ void NeighbourList::build_pairs(const ParticleSet& ps, const Domain& domain) {
 }
 
 std::size_t NeighbourList::bytes() const {
-  return sizeof(std::uint32_t) * (cell_start_.capacity() + cell_of_.capacity() + offsets_.capacity() +
-                                  partners_.capacity() + block_begin_.capacity() + order_.capacity()) +
+  return sizeof(std::uint32_t) *
+             (cell_start_.capacity() + fill_.capacity() + cell_of_.capacity() + offsets_.capacity() +
+              partners_.capacity() + block_begin_.capacity() + order_.capacity()) +
          sizeof(double) * (scratch_.capacity() + scale_.capacity() + x_built_.capacity() + z_built_.capacity());
 }
 

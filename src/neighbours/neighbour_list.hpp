@@ -96,6 +96,7 @@ class NeighbourList {
   double x0_ = 0.0, z0_ = 0.0, cell_x_ = 1.0, cell_z_ = 1.0;
   int ncol_ = 1, nrow_ = 1;
   std::vector<std::uint32_t> cell_start_;  // size ncol*nrow + 1
+  std::vector<std::uint32_t> fill_;        // the counting sort's next slot per cell
   std::vector<std::uint32_t> cell_of_;     // cell of each (sorted) particle
   std::vector<std::uint32_t> offsets_, partners_, block_begin_;
   std::vector<std::uint32_t> order_;
