@@ -1,4 +1,5 @@
-// Neighbour search: the half pair list holds exactly the pairs a brute-force search finds.
+// Neighbour search: the half pair list holds exactly the pairs a brute-force search finds; the pair loop
+// hands each scaled pair the kernel of its mean smoothing length.
 #include <gtest/gtest.h>
 
 #include <algorithm>
