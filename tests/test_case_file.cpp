@@ -2,6 +2,7 @@
 // defaults filled, overrides applied, docs generated.
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -313,7 +314,8 @@ TEST(CaseFile, ResolvedTomlReloadsToSameValues) {
 }
 
 TEST(CaseFile, LoadReadsFileAndNamesIt) {
-  const auto path = std::filesystem::temp_directory_path() / "gravelsph_test_case_file.toml";
+  const auto path =
+      std::filesystem::temp_directory_path() / ("gravelsph_test_case_file_" + std::to_string(::getpid()) + ".toml");
   std::ofstream(path) << "[geometry]\ntype = \"dam_break\"\n";
   try {
     CaseFile::load(path, test_schema());
@@ -372,8 +374,12 @@ TEST(Schema, VerifyRejectsDefaultOutOfRange) {
 
 // `include = "FILE"`: the included values come first, the including file's replace them, errors in the
 // included file name that file, and an include that comes back to itself is refused.
+// A folder of the test's own: ctest runs the tests of this file in parallel processes.
 struct IncludeFiles {
-  std::filesystem::path dir = std::filesystem::temp_directory_path() / "gravelsph_include_test";
+  std::filesystem::path dir =
+      std::filesystem::temp_directory_path() /
+      ("gravelsph_include_" + std::string(testing::UnitTest::GetInstance()->current_test_info()->name()) + "_" +
+       std::to_string(::getpid()));
   IncludeFiles() { std::filesystem::create_directories(dir / "beds"); }
   ~IncludeFiles() { std::filesystem::remove_all(dir); }
   std::filesystem::path write(const std::string& name, const std::string& text) const {
