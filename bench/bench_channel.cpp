@@ -54,21 +54,18 @@ Result run(const Options& o, const gs::config::CaseFile& c, int threads) {
   Result best;
   for (int rep = 0; rep < o.repeat; ++rep) {
     gs::CaseSetup s = gs::set_up(c);
-    s.scheme->initialise(*s.state);
-    s.state->fixes.setup(*s.state);
-    auto step = [&] {  // as the runner steps: the scheme, then the fixes' end of step (e.g. shifting)
-      s.scheme->advance(*s.state);
-      s.state->fixes.end_of_step(*s.state);
-    };
+    gs::StepDriver driver(*s.scheme);
+    driver.initialise(*s.state);
+    auto step = [&] { driver.step(*s.state); };
     for (int i = 0; i < o.warmup; ++i) step();
-    s.scheme->times().reset();
+    driver.times().reset();
     const std::size_t builds0 = s.state->neighbours.builds();
     const auto t0 = std::chrono::steady_clock::now();
     for (int i = 0; i < o.steps; ++i) step();
     const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (sec >= best.seconds) continue;
     const std::size_t n = s.state->particles.size();
-    best = {static_cast<double>(n) * o.steps / sec, sec, s.scheme->times(), n, s.state->neighbours.builds() - builds0};
+    best = {static_cast<double>(n) * o.steps / sec, sec, driver.times(), n, s.state->neighbours.builds() - builds0};
   }
   return best;
 }

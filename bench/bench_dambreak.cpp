@@ -14,6 +14,7 @@
 #include <string>
 
 #include "geometry/layouts.hpp"
+#include "sim/step_driver.hpp"
 #include "wcsph/wcsph_scheme.hpp"
 
 namespace {
@@ -60,8 +61,9 @@ Result run(const Options& o, int threads) {
   gs::wcsph::Parameters params;
   params.c0 = 10.0 * layout.reference_speed;
   gs::wcsph::WcsphScheme scheme(params);
-  scheme.initialise(state);
-  for (int i = 0; i < o.warmup; ++i) scheme.advance(state);  // the column is moving when timing starts
+  gs::StepDriver driver(scheme);
+  driver.initialise(state);
+  for (int i = 0; i < o.warmup; ++i) driver.step(state);  // the column is moving when timing starts
   Result best{};
   best.seconds = 1e300;
   for (int rep = 0; rep < o.repeat; ++rep) {
@@ -72,17 +74,18 @@ Result run(const Options& o, int threads) {
     trial.time = state.time;
     trial.step = state.step;
     gs::wcsph::WcsphScheme s2 = scheme;
-    s2.times().reset();
+    gs::StepDriver d2(s2, driver);
+    d2.times().reset();
     const std::size_t builds0 = trial.neighbours.builds();
     const auto t0 = std::chrono::steady_clock::now();
-    for (int i = 0; i < o.steps; ++i) s2.advance(trial);
+    for (int i = 0; i < o.steps; ++i) d2.step(trial);
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (s >= best.seconds) continue;
     const std::size_t n = trial.particles.size();
-    const std::size_t bytes = n * (8 * sizeof(double) + sizeof(gs::Kind)) + trial.neighbours.bytes() + s2.bytes();
+    const std::size_t bytes = n * (8 * sizeof(double) + sizeof(gs::Kind)) + trial.neighbours.bytes() + d2.bytes();
     best = {static_cast<double>(n) * o.steps / s,
             s,
-            s2.times(),
+            d2.times(),
             n,
             bytes / n,
             trial.neighbours.builds() - builds0,

@@ -2,7 +2,7 @@
 // The ISPH prediction group: Eq. (2) without its pressure term, in one pass over the pairs (the
 // laminar viscous term, and with WithStress the turbulent stress term and the velocity gradient for
 // the closure). The pressure comes from the projection on the mesh instead. With CorrectedGradient the
-// terms use the corrected kernel gradient L grad W (corrected_terms.hpp; an option of issue 6).
+// terms use the corrected kernel gradient L grad W (corrected_terms.hpp; an option).
 #include "equations/viscous_stress_terms.hpp"
 
 namespace gs::isph {

@@ -5,7 +5,6 @@
 #include <stdexcept>
 #include <type_traits>
 
-#include "boundaries/imaginary_wall.hpp"
 #include "equations/pair_loop.hpp"
 
 namespace gs::isph {
@@ -51,14 +50,14 @@ struct LaplacianWeight {
 // Dirichlet boundary: fn(pr, P_o, s_ab) with pr.a = pr.b = a, r_ab = r_a - r_o, and F and W of the
 // pair's kernel (the mean of a's smoothing scale and the imaginary particles' 1). Their volume is l0^2.
 template <class Kernel, class Fn>
-void for_each_imaginary_neighbour(const ImaginaryWallOutflow& wall, const SimState& s, const Kernel& kernel,
+void for_each_imaginary_neighbour(const ImaginaryLattice& wall, const SimState& s, const Kernel& kernel,
                                   const double* scale, std::uint32_t a, Fn&& fn) {
   const double sab = scale ? 0.5 * (scale[a] + 1.0) : 1.0;
   const Kernel k = scale ? Kernel(kernel.h * sab, kernel.inv_h / sab) : kernel;
   const double x = s.particles.x[a], z = s.particles.z[a];
-  if (wall.spec().x_out - x >= k.support()) return;
+  if (wall.x_line - x >= k.support()) return;
   const double rho_g = s.fluid.rho0 * std::abs(s.fluid.gz);
-  wall.for_each_imaginary(x, z, k.support(), [&](double dx, double dz, double z_o) {
+  wall.for_each(x, z, k.support(), [&](double dx, double dz, double z_o) {
     const double r2 = dx * dx + dz * dz, r = std::sqrt(r2);
     fn(Pair{a, a, dx, dz, r2, k.F(r), k.W(r)}, wall.pressure(rho_g, z_o), sab);
   });
@@ -67,10 +66,10 @@ void for_each_imaginary_neighbour(const ImaginaryWallOutflow& wall, const SimSta
 // The same for every fluid particle i: fn(i, pr, P_o, s_ab, V_o) (nothing without an imaginary wall).
 // Each call writes to particle i only, so the loop runs in parallel.
 template <class Kernel, class Fn>
-void for_each_imaginary_pair(const ImaginaryWallOutflow* wall, const SimState& s, const Kernel& kernel,
+void for_each_imaginary_pair(const std::optional<ImaginaryLattice>& wall, const SimState& s, const Kernel& kernel,
                              const double* scale, Fn&& fn) {
   if (!wall) return;
-  const double vo = wall->spec().spacing * wall->spec().spacing;
+  const double vo = wall->volume();
   const std::size_t n = s.particles.size();
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
@@ -425,13 +424,13 @@ void zero(V& v, std::size_t n) {
 }  // namespace
 
 const SparseSystem& ParticlePpe::assemble(const SimState& s, std::span<const double> us, std::span<const double> ws,
-                                          std::span<const double> drag, double dt) {
+                                          std::span<const double> drag, double dt, const ImaginaryLattice* wall) {
   const ParticleSet& ps = s.particles;
   const std::size_t n = ps.size();
   const double rho0 = s.fluid.rho0, inv_rho0 = 1.0 / rho0, h = s.discretisation.h, l0 = s.discretisation.l0;
   // Bulk volumes m / (rho0 phi) (walls m / rho0); in a porous medium the drag factor k = 1 / (1 + dt K).
   porous_ = s.porous.has_value();
-  outflow_ = s.fixes.find<ImaginaryWallOutflow>();
+  outflow_ = wall ? std::optional<ImaginaryLattice>(*wall) : std::nullopt;
   zero(vol_, n);
   zero(k_, porous_ ? n : 0);
   zero(gc_, porous_ ? 2 * n : 0);
@@ -482,16 +481,13 @@ const SparseSystem& ParticlePpe::assemble(const SimState& s, std::span<const dou
   for (std::size_t i = 0; i < n; ++i) {
     rho_hat_[i] += scale ? rho0 * vol_[i] * w0 / (scale[i] * scale[i]) : ps.m[i] * w0;
     const bool fluid = ps.kind[i] == Kind::Fluid;
-    const double mxx = m_[3 * i], mxz = m_[3 * i + 1], mzz = m_[3 * i + 2], det = mxx * mzz - mxz * mxz;
+    const CorrectionMatrix c =
+        (fluid ? invert_moments(m_[3 * i], m_[3 * i + 1], m_[3 * i + 2], opt_.min_determinant) : std::nullopt)
+            .value_or(CorrectionMatrix{1.0, 0.0, 1.0});
     double* L = &inv_[4 * i];
-    if (fluid && det > 0.1) {  // 1 in the bulk; near-singular for a few neighbours on a line
-      L[0] = mzz / det;
-      L[1] = L[2] = -mxz / det;
-      L[3] = mxx / det;
-    } else {
-      L[0] = L[3] = 1.0;
-      L[1] = L[2] = 0.0;
-    }
+    L[0] = c.xx;
+    L[1] = L[2] = c.xz;
+    L[3] = c.zz;
     const double* G = &g_[4 * i];
     div_u_[i] = opt_.higher_order_source ? L[0] * G[0] + L[1] * G[1] + L[2] * G[2] + L[3] * G[3] : G[0] + G[3];
     surface_[i] = fluid && div_r_[i] < opt_.surface_threshold;

@@ -1,6 +1,6 @@
 #pragma once
 // The particle pressure Poisson equation of the incompressible scheme (isph.pressure_equation =
-// "particle"; docs/model-choices.md, "Particle pressure Poisson equation (issue 6)"), beside the mesh
+// "particle"; docs/model-choices.md, "Particle pressure Poisson equation"), beside the mesh
 // one, in clear water and in a porous bed, with the porous inflow and the imaginary-wall outflow.
 //
 // Unknowns: the pressure of every fluid particle that is not on the free surface and of every wall
@@ -50,15 +50,14 @@
 // Lok 1999). The symmetric sum_b V_b (p_a + p_b) grad_a W_ab sent still water apart within 6 steps (the
 // pressure's kernel-deficiency error at the surface and walls).
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <vector>
 
+#include "boundaries/open_boundary.hpp"
+#include "equations/kernel_correction.hpp"
 #include "isph/sparse_solve.hpp"
 #include "sim/state.hpp"
-
-namespace gs {
-class ImaginaryWallOutflow;
-}
 
 namespace gs::isph {
 
@@ -72,6 +71,9 @@ struct PpeOptions {
   // hydrostatic field solves still water over a bed exactly).
   bool linear_laplacian = true;
   double surface_threshold = 1.5;  // div r below it: free surface (2 in the bulk of a 2D lattice)
+  // Below this det of the moment matrix (1 in the bulk; near-singular for a few neighbours on a line) a
+  // fluid particle keeps the uncorrected gradient (numerics.kernel_correction_min_determinant).
+  double min_determinant = KernelCorrection::default_min_determinant;
 };
 
 class ParticlePpe {
@@ -80,10 +82,11 @@ class ParticlePpe {
   [[nodiscard]] const PpeOptions& options() const { return opt_; }
 
   // Classifies the particles and assembles the system from the predicted velocities (us, ws of every
-  // particle; walls: dt g) and the drag rates K (empty: none) for a step dt. The storage is kept from
-  // call to call.
+  // particle; walls: dt g) and the drag rates K (empty: none) for a step dt, with the imaginary wall of
+  // a hydrostatic-pressure open boundary, if any, as neighbours of known pressure. The storage is kept
+  // from call to call.
   const SparseSystem& assemble(const SimState& s, std::span<const double> us, std::span<const double> ws,
-                               std::span<const double> drag, double dt);
+                               std::span<const double> drag, double dt, const ImaginaryLattice* wall = nullptr);
   // The unknowns of a particle pressure (the initial guess), and back: p of every particle (0 on the
   // surface and for walls without fluid neighbours); inflow dummies keep theirs.
   void gather(std::span<const double> p, std::vector<double>& x) const;
@@ -129,7 +132,7 @@ class ParticlePpe {
   // with and without the linear correction, and whether it has such a neighbour.
   std::vector<double> known_, known_plain_;
   std::vector<unsigned char> held_;
-  const ImaginaryWallOutflow* outflow_ = nullptr;  // of the last assemble()
+  std::optional<ImaginaryLattice> outflow_;        // the imaginary wall of the last assemble(), if any
   std::vector<double> e_;                          // the Laplacian's first moments (linear_laplacian)
   std::vector<unsigned char> surface_, near_surface_;
   std::vector<int> count_, unknown_, cursor_, rows_;  // rows_: the particle of each unknown

@@ -14,8 +14,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "boundaries/imaginary_wall.hpp"
-#include "boundaries/porous_inflow.hpp"
+#include "fixes/imaginary_wall_outflow.hpp"
+#include "fixes/porous_inflow.hpp"
 #include "io/checkpoint.hpp"
 #include "io/csv_writer.hpp"
 #include "io/snapshot_writer.hpp"
@@ -51,7 +51,15 @@ std::string read(const fs::path& p) {
 
 // A small channel: inflow dummies upstream of X_in = 0, fluid from 0 to 0.3 m over a wall row, an
 // outlet at 0.25 m with a controlled wall; the particles carry distinct values so that a mix-up shows.
-std::unique_ptr<gs::SimState> channel() {
+struct Channel {
+  std::unique_ptr<gs::SimState> state;
+  const gs::PorousInflow* inflow;
+  const gs::ImaginaryWallOutflow* outflow;
+  gs::SimState* operator->() const { return state.get(); }
+  gs::SimState& operator*() const { return *state; }
+};
+
+Channel channel() {
   gs::ParticleSet ps;
   for (int i = 0; i < 30; ++i) ps.add(gs::Kind::Wall, (i + 0.5) * l0, 0.0, rho0 * l0 * l0, rho0);
   for (int k = 0; k < 3; ++k)
@@ -65,15 +73,15 @@ std::unique_ptr<gs::SimState> channel() {
     }
   auto s = std::make_unique<gs::SimState>(std::move(ps), gs::Domain{}, gs::FluidProperties{}, gs::Discretisation{l0, h},
                                           0.1);
-  s->fixes.add(std::make_unique<gs::PorousInflow>(gs::InflowSpec{0.0, l0, 3, 0.2, 0.0}));
+  const auto& inflow = s->fixes.add(std::make_unique<gs::PorousInflow>(gs::InflowSpec{0.0, l0, 3, 0.2, 0.0}));
   gs::OutflowSpec out{0.25, 0.0, 0.08, l0, 3, gs::OutflowControl{}};
   out.control->x_l = 0.05;
   out.control->x_m = 0.1;
   out.control->x_r = 0.15;
   out.control->interval = 0.5;
-  s->fixes.add(std::make_unique<gs::ImaginaryWallOutflow>(out));
+  const auto& outflow = s->fixes.add(std::make_unique<gs::ImaginaryWallOutflow>(out));
   s->fixes.setup(*s);
-  return s;
+  return {std::move(s), &inflow, &outflow};
 }
 
 // Moves a channel on as steps would: the dummies cross X_in, fluid passes the outlet, the list is
@@ -96,20 +104,13 @@ void expect_same_particles(const gs::ParticleSet& a, const gs::ParticleSet& b) {
   EXPECT_EQ(a.kind, b.kind);
 }
 
-template <class T>
-const T& fix(const gs::SimState& s) {
-  const T* f = s.fixes.find<T>();
-  if (!f) throw std::logic_error("no such fix");
-  return *f;
-}
-
-void expect_same_fixes(const gs::SimState& a, const gs::SimState& b) {
-  const auto &ia = fix<gs::PorousInflow>(a), &ib = fix<gs::PorousInflow>(b);
+void expect_same_fixes(const Channel& a, const Channel& b) {
+  const auto &ia = *a.inflow, &ib = *b.inflow;
   EXPECT_EQ(ia.mass_in(), ib.mass_in());
   EXPECT_EQ(ia.particles_in(), ib.particles_in());
   EXPECT_EQ(ia.mass_back(), ib.mass_back());
   EXPECT_EQ(ia.particles_back(), ib.particles_back());
-  const auto &oa = fix<gs::ImaginaryWallOutflow>(a), &ob = fix<gs::ImaginaryWallOutflow>(b);
+  const auto &oa = *a.outflow, &ob = *b.outflow;
   EXPECT_EQ(oa.wall_height(), ob.wall_height());
   EXPECT_EQ(oa.mass_out(), ob.mass_out());
   EXPECT_EQ(oa.particles_out(), ob.particles_out());
@@ -134,8 +135,8 @@ TEST(Checkpoint, RestoresTheParticlesTheNeighbourListAndTheFixesExactly) {
   a->neighbours.build(a->particles, a->domain);
   for (int k = 0; k < 3; ++k) advance(*a, 0.7 * l0);
   a->neighbours.add_displacement(0.1 * l0);  // part way to the next build
-  const auto& inflow = fix<gs::PorousInflow>(*a);
-  const auto& outflow = fix<gs::ImaginaryWallOutflow>(*a);
+  const auto& inflow = *a.inflow;
+  const auto& outflow = *a.outflow;
   ASSERT_GT(inflow.particles_in(), 0u) << "the test should convert dummies";
   ASSERT_GT(outflow.particles_out(), 0u) << "the test should remove particles";
   ASSERT_NE(outflow.wall_height(), 0.08) << "the test should adjust the wall";
@@ -146,7 +147,7 @@ TEST(Checkpoint, RestoresTheParticlesTheNeighbourListAndTheFixesExactly) {
   EXPECT_EQ(b->time, a->time);
   EXPECT_EQ(b->step, a->step);
   expect_same_particles(a->particles, b->particles);
-  expect_same_fixes(*a, *b);
+  expect_same_fixes(a, b);
   EXPECT_EQ(b->neighbours.offsets(), a->neighbours.offsets());
   EXPECT_EQ(b->neighbours.partners(), a->neighbours.partners());
   EXPECT_EQ(b->neighbours.block_begin(), a->neighbours.block_begin());
@@ -159,7 +160,7 @@ TEST(Checkpoint, RestoresTheParticlesTheNeighbourListAndTheFixesExactly) {
     advance(*b, 0.7 * l0);
   }
   expect_same_particles(a->particles, b->particles);
-  expect_same_fixes(*a, *b);
+  expect_same_fixes(a, b);
   EXPECT_EQ(b->neighbours.partners(), a->neighbours.partners());
 }
 
@@ -253,21 +254,19 @@ class SpoilingScheme final : public gs::PressureScheme {
   enum class Spoil { Velocity, Position, Density };
   SpoilingScheme(Spoil spoil, std::uint64_t bad_step) : spoil_(spoil), bad_step_(bad_step) {}
   std::string_view name() const override { return "spoiling"; }
-  void initialise(gs::SimState&) override {}
-  gs::StepInfo advance(gs::SimState& s) override {
+  void initialise(gs::SimState&, gs::StepContext&) override {}
+  int stages() const override { return 1; }
+  void forces(gs::SimState&, gs::StepContext&, int) override {}
+  double signal_speed(double) const override { return 0.0; }
+  double integrate(gs::SimState& s, gs::StepContext&, int, double) override {
     auto& ps = s.particles;
     ps.x[1] += 1e-4;
-    s.time += 1e-3;
-    ++s.step;
-    gs::StepInfo info;
-    info.dt = 1e-3;
-    if (s.step == bad_step_) {
+    if (s.step + 1 == bad_step_) {
       if (spoil_ == Spoil::Velocity) ps.w[1] = std::numeric_limits<double>::quiet_NaN();
       if (spoil_ == Spoil::Position) ps.x[1] = 100.0;
       if (spoil_ == Spoil::Density) ps.rho[1] = 1.3 * rho0;
     }
-    info.max_density_variation = std::abs(ps.rho[1] / rho0 - 1.0);
-    return info;
+    return 1e-4;
   }
   std::string summary() const override { return ""; }
   std::string summary_toml() const override { return ""; }
@@ -291,6 +290,7 @@ Stop run_until_unstable(SpoilingScheme::Spoil spoil) {
   ps.add(gs::Kind::Wall, 0.0, 0.0, 0.1, rho0);
   ps.add(gs::Kind::Fluid, 0.01, 0.01, 0.1, rho0);
   gs::SimState state(std::move(ps), gs::Domain{}, gs::FluidProperties{}, gs::Discretisation{l0, h}, 0.1);
+  state.time_step.dt_max = 1e-3;
   SpoilingScheme scheme(spoil, 7);
   gs::OutputPlan plan;
   plan.dir = dir.path();

@@ -1,4 +1,4 @@
-// The options of issue 6 on whole runs of cases/still_water.toml at l0 = 10 mm: off by default, they leave a
+// The gradient options beyond the paper on whole runs of cases/still_water.toml at l0 = 10 mm: off by default, they leave a
 // run bit-for-bit as it was; on, still water stays near hydrostatic.
 #include <gtest/gtest.h>
 
@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "analysis/water_level.hpp"
+#include "observers/water_level.hpp"
 #include "case_runner.hpp"
 
 namespace {

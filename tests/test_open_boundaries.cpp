@@ -9,9 +9,10 @@
 #include <set>
 #include <utility>
 
-#include "analysis/water_level.hpp"
-#include "boundaries/imaginary_wall.hpp"
-#include "boundaries/porous_inflow.hpp"
+#include "observers/water_level.hpp"
+#include "fixes/imaginary_wall_outflow.hpp"
+#include "fixes/porous_inflow.hpp"
+#include "wcsph/imaginary_wall_force.hpp"
 #include "sim/state.hpp"
 
 namespace {
@@ -166,10 +167,12 @@ WallForce wall_force(double d, double p_a, double spacing = l0, int layers = 3, 
   auto state = make_state(std::move(ps), 0.0);
   state.neighbours.build(state.particles, state.domain);
   gs::OutflowSpec spec{x_out, 0.0, 1.0, spacing, layers, std::nullopt};
-  spec.relaxing_factor = relaxing_factor;
-  gs::ImaginaryWallOutflow outflow(spec);
+  spec.relaxing_factor = relaxing_factor ? gs::RelaxingFactor::Linear : gs::RelaxingFactor::None;
+  const gs::ImaginaryWallOutflow outflow(spec);
+  std::vector<gs::OpenBoundary> boundaries;
+  outflow.open_boundaries(state, boundaries);
   double ax = 0.0, az = 0.0;
-  outflow.after_force(state, &ax, &az);
+  gs::wcsph::add_imaginary_wall_force(state, boundaries.at(0), &ax, &az);
   return {ax, az};
 }
 

@@ -10,14 +10,14 @@
 #include <cstdio>
 #include <numbers>
 
-#include "boundaries/imaginary_wall.hpp"
+#include "fixes/imaginary_wall_outflow.hpp"
 #include "case/case_schema.hpp"
 #include "case/setup.hpp"
 #include "config/case_file.hpp"
 #include "isph/particle_ppe.hpp"
 #include "isph/sparse_solve.hpp"
 #include "sim/state.hpp"
-#include "sim/turbulent_stress.hpp"
+#include "closures/porosity_update.hpp"
 
 namespace {
 
@@ -288,7 +288,7 @@ struct AtRest {
 AtRest solve_at_rest(gs::SimState& s, double dt) {
   auto& ps = s.particles;
   std::vector<double> drag(ps.size(), 0.0);  // clear water: none
-  if (s.porous) gs::update_porosity_and_drag(s, drag);
+  if (s.porous) gs::update_porosity_and_drag(s.particles, *s.porous, drag);
   const double g = 9.81;
   std::vector<double> us(ps.size()), ws(ps.size());
   AtRest r;
@@ -299,8 +299,13 @@ AtRest solve_at_rest(gs::SimState& s, double dt) {
     ws[i] = dummy ? 0.0 : dt * s.fluid.gz / d;
     if (fluid) r.phi_min = std::min(r.phi_min, ps.phi[i]);
   }
+  std::vector<gs::OpenBoundary> open;  // the imaginary wall of an outflow, if the state has one
+  s.fixes.open_boundaries(s, open);
+  const gs::ImaginaryLattice* wall = nullptr;
+  for (const auto& b : open)
+    if (b.is(gs::OpenBoundaryKind::HydrostaticPressure)) wall = &b.lattice;
   gs::isph::ParticlePpe ppe;
-  const auto& sys = ppe.assemble(s, us, ws, drag, dt);
+  const auto& sys = ppe.assemble(s, us, ws, drag, dt, wall);
   std::vector<double> x(sys.n, 0.0), p(ps.p);
   r.residual = gs::isph::make_sparse_solver("cholmod")->solve(sys, x).residual;
   ppe.scatter(s, x, p);
@@ -378,7 +383,6 @@ TEST(ParticlePpe, StillWaterBetweenInflowDummiesAndTheImaginaryWallStaysAtRest) 
     out.z_b = 0.0;
     out.wall_height = top;
     out.spacing = l0;
-    out.pressure_force = false;
     s.fixes.add(std::make_unique<gs::ImaginaryWallOutflow>(out));
     s.neighbours.build(s.particles, s.domain);
     const double dt = 1e-4;
@@ -417,7 +421,7 @@ TEST(ParticlePpe, UniformFlowAlongTheLayersHasNoDivergenceOnShiftedRows) {
   }
   s.neighbours.build(s.particles, s.domain);
   std::vector<double> drag;
-  gs::update_porosity_and_drag(s, drag);
+  gs::update_porosity_and_drag(s.particles, *s.porous, drag);
   const double U = 0.3, dt = 1e-3;
   std::vector<double> us(ps.size()), ws(ps.size(), 0.0);
   for (std::size_t i = 0; i < ps.size(); ++i) us[i] = ps.kind[i] == gs::Kind::Fluid ? U : 0.0;

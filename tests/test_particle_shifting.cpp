@@ -1,4 +1,4 @@
-// Particle shifting (sim/particle_shifting.hpp) applied alone, step after step, to a disordered
+// Particle shifting (fixes/particle_shifting.hpp) applied alone, step after step, to a disordered
 // lattice moving at a uniform velocity: it orders the particles, keeps the uniform flow exactly
 // uniform, does not push particles through the free surface, and does not push them into a wall.
 #include <gtest/gtest.h>
@@ -8,7 +8,7 @@
 #include <cstdint>
 #include <cstdio>
 
-#include "sim/particle_shifting.hpp"
+#include "fixes/particle_shifting.hpp"
 #include "sim/state.hpp"
 
 namespace {

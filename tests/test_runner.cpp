@@ -16,15 +16,15 @@ class ScriptedScheme final : public gs::PressureScheme {
  public:
   ScriptedScheme(double factor, long nonfinite_at) : factor_(factor), nonfinite_at_(nonfinite_at) {}
   std::string_view name() const override { return "scripted"; }
-  void initialise(gs::SimState&) override {}
-  gs::StepInfo advance(gs::SimState& s) override {
-    gs::StepInfo info;
-    info.dt = dt_;
-    info.finite = static_cast<long>(s.step) != nonfinite_at_;
-    s.time += dt_;
-    ++s.step;
+  void initialise(gs::SimState&, gs::StepContext&) override {}
+  int stages() const override { return 1; }
+  void forces(gs::SimState&, gs::StepContext&, int) override {}
+  // A speed that makes the CFL limit dt_: cfl h / speed.
+  double signal_speed(double) const override { return cfl_ * h_ / dt_; }
+  double integrate(gs::SimState& s, gs::StepContext&, int, double) override {
+    if (static_cast<long>(s.step) + 1 == nonfinite_at_) s.particles.u[0] = std::numeric_limits<double>::infinity();
     dt_ *= factor_;
-    return info;
+    return 0.0;
   }
   std::string summary() const override { return ""; }
   std::string summary_toml() const override { return ""; }
@@ -33,6 +33,7 @@ class ScriptedScheme final : public gs::PressureScheme {
  private:
   double dt_ = 1e-3, factor_;
   long nonfinite_at_;
+  double cfl_ = gs::TimeStepRule{}.cfl, h_ = 0.012;
 };
 
 std::string run_error(ScriptedScheme scheme) {
@@ -58,7 +59,7 @@ TEST(Runner, StopsWhenTheTimeStepCollapses) {
 
 TEST(Runner, StopsWhenTheStateIsNotFinite) {
   const std::string e = run_error(ScriptedScheme(1.0, 5));
-  EXPECT_NE(e.find("not finite"), std::string::npos) << e;
+  EXPECT_NE(e.find("non-finite velocity"), std::string::npos) << e;
 }
 
 TEST(Runner, RunsToTheEndWithASteadyStep) { EXPECT_EQ(run_error(ScriptedScheme(1.0, -1)), ""); }

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "analysis/standing_wave.hpp"
+#include "observers/standing_wave.hpp"
 
 namespace {
 

@@ -10,8 +10,8 @@
 
 #include <cmath>
 
-#include "analysis/dam_break.hpp"
-#include "analysis/diagnostics.hpp"
+#include "observers/dam_break.hpp"
+#include "observers/diagnostics.hpp"
 #include "case_runner.hpp"
 #include "reference_data.hpp"
 

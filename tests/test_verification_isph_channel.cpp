@@ -2,7 +2,7 @@
 // with the incompressible scheme: once steady, the time-averaged velocity profile and the free-flow
 // total shear stress against the column model, which solves the same closures' steady balance
 // (closures issue item 5b, ISPH issue item 4d). The mesh equation starts from rest; the particle
-// equation with optimised shifting (issue 6) starts from the column model's profile, which takes it to
+// equation with optimised shifting starts from the column model's profile, which takes it to
 // its steady state in a third of the time.
 #include <gtest/gtest.h>
 
@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "analysis/channel_profile.hpp"
+#include "observers/channel_profile.hpp"
 #include "case/bed_setup.hpp"
 #include "case_runner.hpp"
 

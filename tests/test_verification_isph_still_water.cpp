@@ -6,7 +6,7 @@
 #include <cmath>
 #include <functional>
 
-#include "analysis/water_level.hpp"
+#include "observers/water_level.hpp"
 #include "case_runner.hpp"
 
 namespace {

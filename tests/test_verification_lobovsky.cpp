@@ -6,8 +6,8 @@
 
 #include <cmath>
 
-#include "analysis/diagnostics.hpp"
-#include "analysis/point_average.hpp"
+#include "observers/diagnostics.hpp"
+#include "observers/point_average.hpp"
 #include "case_runner.hpp"
 #include "reference_data.hpp"
 

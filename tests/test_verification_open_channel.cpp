@@ -1,8 +1,8 @@
 // The open channel of case B1-Q90 (cases/b1_q90.toml at l0 = 20 mm, 25 s, analysed over 20-25 s) with the porous inflow
 // and the imaginary-wall outflow: it reaches a steady state, the discharge through the measuring section X_m is the
 // inflow's q = Q / B_w within 5 %, and the fluid mass held equals the mass at the start plus what came in less what
-// went out, to round-off, at every diagnostics time (issue 4's CI run). The same with the incompressible scheme, whose
-// pressure noise must be at most a fifth of WCSPH's (issue 5, item 5, at this coarse resolution), and whose
+// went out, to round-off, at every diagnostics time. The same with the incompressible scheme, whose
+// pressure noise must be at most a fifth of WCSPH's (at this coarse resolution), and whose
 // automatic wall makes the surface parallel to the bed.
 #include <gtest/gtest.h>
 
@@ -124,7 +124,7 @@ TEST(VerificationOpenChannel, IsphDischargeAndMassBalance) {
   EXPECT_LT(r.worst_balance, 1e-12);
 }
 
-// Item 3 of issue 4: the automatic wall height adjusts until the surface over the measuring zone is parallel to
+// The automatic wall height adjusts until the surface over the measuring zone is parallel to
 // the bed. In the model's frame the bed is level, so the surface's slope must be small against the bed slope S0
 // itself: within S0 of level (the surface falls less over the zone than the bed does).
 TEST(VerificationOpenChannel, IsphAutomaticWallMakesTheSurfaceParallelToTheBed) {

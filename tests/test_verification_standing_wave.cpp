@@ -5,8 +5,8 @@
 
 #include <cstdio>
 
-#include "analysis/diagnostics.hpp"
-#include "analysis/standing_wave.hpp"
+#include "observers/diagnostics.hpp"
+#include "observers/standing_wave.hpp"
 #include "case_runner.hpp"
 
 namespace {

@@ -4,8 +4,8 @@
 
 #include <cmath>
 
-#include "analysis/diagnostics.hpp"
-#include "analysis/water_level.hpp"
+#include "observers/diagnostics.hpp"
+#include "observers/water_level.hpp"
 #include "case_runner.hpp"
 
 namespace {

@@ -5,7 +5,7 @@
 //
 // The amplitude is the least-squares projection of the particle velocities on the mode, robust
 // against single particles; the pressure error is the RMS of (p - mean) - (p_exact - mean) over its
-// amplitude. The case shifts the particles (Fickian shifting, sim/particle_shifting.hpp): without it
+// amplitude. The case shifts the particles (Fickian shifting, fixes/particle_shifting.hpp): without it
 // the decay is faster than the analytic one by an error that grows with the number of steps (-14 % at
 // t = 1, docs/verification.md).
 #include <gtest/gtest.h>

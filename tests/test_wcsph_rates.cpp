@@ -7,6 +7,7 @@
 #include <cmath>
 #include <random>
 
+#include "sim/step_driver.hpp"
 #include "wcsph/rates.hpp"
 #include "wcsph/wcsph_scheme.hpp"
 
@@ -185,8 +186,9 @@ TEST(WcsphScheme, LoneParticleFallsExactly) {
   gs::FluidProperties fluid;
   gs::SimState s(std::move(ps), gs::Domain{}, fluid, gs::Discretisation{l0, h, gs::KernelType::CubicSpline}, 0.1);
   gs::wcsph::WcsphScheme scheme(c0_of(10.0));
-  scheme.initialise(s);
-  for (int i = 0; i < 200; ++i) scheme.advance(s);
+  gs::StepDriver driver(scheme);
+  driver.initialise(s);
+  for (int i = 0; i < 200; ++i) driver.step(s);
   const double t = s.time;
   EXPECT_NEAR(s.particles.w[0], fluid.gz * t, 1e-12);
   EXPECT_NEAR(s.particles.z[0], 0.5 * fluid.gz * t * t, 1e-12);
@@ -204,12 +206,13 @@ TEST(WcsphScheme, BodyForceFollowsParticlesThroughReordering) {
   gs::FluidProperties fluid;
   gs::SimState s(std::move(ps), gs::Domain{}, fluid, gs::Discretisation{l0, h, gs::KernelType::CubicSpline}, 0.0);
   gs::wcsph::WcsphScheme scheme(c0_of(10.0));
-  scheme.initialise(s);
+  gs::StepDriver driver(scheme);
+  driver.initialise(s);
   std::size_t moved = 0, last = s.particles.size() - 1;
   for (int i = 0; i < 300; ++i) {
     // The predictor's rates of the lone fluid particle are gravity alone (the corrector's would hide a
     // wrong preset: its final update uses only the rates at the half step).
-    EXPECT_NEAR(scheme.advance(s).max_accel, fluid.g_magnitude(), 1e-12) << "step " << i;
+    EXPECT_NEAR(driver.step(s).max_accel, fluid.g_magnitude(), 1e-12) << "step " << i;
     std::size_t k = 0;
     while (s.particles.kind[k] != gs::Kind::Fluid) ++k;
     moved += k != last;

@@ -3,7 +3,7 @@
 // into one pass over the pairs. With WithStress, the turbulent stress term of Eq. (2) is added from
 // a per-particle stress field, and the same sweep sums the velocity gradient (velocity_gradient.hpp)
 // from which the closure makes the stress of the next sweep; without it, both are compiled out.
-// CorrectedGradient and CorrectedPressure switch to the terms of corrected_terms.hpp (options of issue 6),
+// CorrectedGradient and CorrectedPressure switch to the terms of corrected_terms.hpp (options beyond the paper),
 // which read the per-particle correction matrices L (kernel_correction.hpp).
 #include "equations/viscous_stress_terms.hpp"
 

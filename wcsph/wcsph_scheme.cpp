@@ -8,11 +8,13 @@
 
 #include "sim/pair_sweep.hpp"
 #include "sim/template_switch.hpp"
+#include "wcsph/imaginary_wall_force.hpp"
 #include "wcsph/rates.hpp"
 
 namespace gs::wcsph {
 
-void WcsphScheme::initialise(SimState& state) {
+void WcsphScheme::initialise(SimState& state, StepContext& ctx) {
+  (void)ctx;
   if (!(params_.c0 > 0.0)) throw std::invalid_argument("wcsph: speed of sound must be positive");
   eos_ = {params_.c0, state.fluid.rho0};
   // The case set-up gives hydrostatic pressure; Eq. (3) turns it into the matching density.
@@ -35,39 +37,56 @@ void WcsphScheme::update_pressure(ParticleSet& ps) const {
 
 void WcsphScheme::resize(std::size_t n) {
   if (drho_.size() != n) rates_preset_ = false;
-  for (auto* v : {&drho_, &ax_, &az_, &x0_, &z0_, &u0_, &w0_, &rho0_}) {
+  for (auto* v : {&drho_, &x0_, &z0_, &u0_, &w0_, &rho0_}) {
     if (n > v->capacity()) v->reserve(n + n / 16);
     v->resize(n);
   }
 }
 
-void WcsphScheme::preset_rates(const SimState& state, std::size_t i) {
+void WcsphScheme::reordered(const std::vector<std::uint32_t>& order) {
+  (void)order;
+  rates_preset_ = false;  // the preset rates belong to the old order
+}
+
+void WcsphScheme::preset_rates(const SimState& state, StepContext& ctx, std::size_t i) {
   const bool fluid = state.particles.kind[i] == Kind::Fluid;
   drho_[i] = 0.0;
-  ax_[i] = fluid ? state.fluid.gx : 0.0;
-  az_[i] = fluid ? state.fluid.gz : 0.0;
+  ctx.ax[i] = fluid ? state.fluid.gx : 0.0;
+  ctx.az[i] = fluid ? state.fluid.gz : 0.0;
 }
 
 template <class Group>
-void WcsphScheme::sweep_pairs(SimState& state) {
+void WcsphScheme::sweep_pairs(SimState& state, StepContext& ctx) {
   const double h = state.discretisation.h;
-  Group rates{state.particles, drho_.data(), ax_.data(), az_.data(), state.fluid.mu(), 0.01 * h * h};
+  Group rates{state.particles, drho_.data(), ctx.ax.data(), ctx.az.data(), state.fluid.mu(), 0.01 * h * h};
   if (params_.hydrostatic_split_level) rates.pressure = p_pair_.data();
   if (params_.density_diffusion > 0.0) {
     rates.delta_h_c0 = params_.density_diffusion * h * params_.c0;
     rates.diffused_density = rho_diff_.data();
   }
-  if constexpr (Group::with_stress) stress_.attach(rates);
+  if constexpr (Group::with_stress) ctx.stress.attach(rates);
   if constexpr (Group::needs_correction) rates.correction = correction_.view();
   gs::sweep_pairs(state, rates);
 }
 
-void WcsphScheme::sweep_rates(SimState& state) {
+void WcsphScheme::begin_step(SimState& state, StepContext& ctx) {
+  (void)ctx;
+  resize(state.particles.size());
+  if (params_.shepard_interval > 0 && state.step > 0 && state.step % params_.shepard_interval == 0) {
+    with_kernel(state.discretisation.kernel, state.discretisation.h,
+                [&](const auto& kernel) { shepard_.apply(state.neighbours, state.particles, state.domain, kernel); });
+    update_pressure(state.particles);
+  }
+  ctx.times.mark(Phase::DensityFilter);
+}
+
+void WcsphScheme::forces(SimState& state, StepContext& ctx, int stage) {
+  (void)stage;
   auto& ps = state.particles;
   if (!rates_preset_) {
     const std::size_t n = ps.size();
 #pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) preset_rates(state, i);
+    for (std::size_t i = 0; i < n; ++i) preset_rates(state, ctx, i);
   }
   const bool vertical = state.porous && state.porous->vertical_skeleton_force();
   prepare_pair_fields(state);
@@ -75,19 +94,20 @@ void WcsphScheme::sweep_rates(SimState& state) {
     with_kernel(state.discretisation.kernel, state.discretisation.h,
                 [&](const auto& kernel) { correction_.compute(state.neighbours, ps, state.domain, kernel); });
   // The stress of this sweep comes from the gradient of the previous one (half a step earlier).
-  if (state.turbulence) stress_.begin_sweep(ps.size());
+  if (state.turbulence) ctx.stress.begin_sweep(ps.size());
   with_switch(state.turbulence.has_value(), [&](auto stress) {
     with_switch(params_.kernel_gradient_correction, [&](auto corrected) {
       constexpr bool s = decltype(stress)::value, c = decltype(corrected)::value;
       if (params_.corrected_pressure_gradient)
-        sweep_pairs<Rates<s, false, c, true>>(state);
+        sweep_pairs<Rates<s, false, c, true>>(state, ctx);
       else
-        with_switch(vertical, [&](auto v) { sweep_pairs<Rates<s, decltype(v)::value, c, false>>(state); });
+        with_switch(vertical, [&](auto v) { sweep_pairs<Rates<s, decltype(v)::value, c, false>>(state, ctx); });
     });
   });
-  if (state.turbulence) stress_.finish_sweep(state);
-  if (params_.hydrostatic_split_level) add_hydrostatic_force(state);
-  state.fixes.after_force(state, ax_.data(), az_.data());
+  if (state.turbulence) ctx.stress.finish_sweep(ps, *state.turbulence);
+  if (params_.hydrostatic_split_level) add_hydrostatic_force(state, ctx);
+  for (const OpenBoundary& b : ctx.open_boundaries)
+    if (b.is(OpenBoundaryKind::HydrostaticPressure)) add_imaginary_wall_force(state, b, ctx.ax.data(), ctx.az.data());
   rates_preset_ = false;
 }
 
@@ -115,118 +135,74 @@ void WcsphScheme::prepare_pair_fields(const SimState& state) {
   }
 }
 
-void WcsphScheme::add_hydrostatic_force(const SimState& state) {
+void WcsphScheme::add_hydrostatic_force(const SimState& state, StepContext& ctx) {
   const auto& ps = state.particles;
   const std::size_t n = ps.size();
   const HydrostaticSplit hs = split(state);
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i)
-    if (ps.kind[i] == Kind::Fluid) az_[i] += hs.lift(ps.z[i]) / ps.rho[i];
+    if (ps.kind[i] == Kind::Fluid) ctx.az[i] += hs.lift(ps.z[i]) / ps.rho[i];
 }
 
-StepInfo WcsphScheme::advance(SimState& state) {
+double WcsphScheme::integrate(SimState& state, StepContext& ctx, int stage, double dt) {
   auto& ps = state.particles;
-  auto& nl = state.neighbours;
-  times_.start();
-  if (rebuild_neighbours_if_needed(state)) {
-    rates_preset_ = false;  // the particles were reordered
-    stress_.permute(nl.last_order());
-  }
   const std::size_t n = ps.size();
-  resize(n);
   const bool porous = state.porous.has_value();
-  if (porous) update_porosity_and_drag(state, drag_);
-  times_.mark(Phase::Neighbours);
-  if (params_.shepard_interval > 0 && state.step > 0 && state.step % params_.shepard_interval == 0) {
-    with_kernel(state.discretisation.kernel, state.discretisation.h,
-                [&](const auto& kernel) { shepard_.apply(nl, ps, state.domain, kernel); });
-    update_pressure(ps);
-  }
-  times_.mark(Phase::DensityFilter);
-
-  // Predictor: rates at t^n (gravity was preset), time step, half step.
-  sweep_rates(state);
-  times_.mark(Phase::Rates);
-  StepInfo info;
-  double umax2 = 0.0, amax2 = 0.0;
-#pragma omp parallel for schedule(static) reduction(max : umax2, amax2)
-  for (std::size_t i = 0; i < n; ++i) {
-    if (ps.kind[i] != Kind::Fluid) continue;
-    umax2 = std::max(umax2, ps.u[i] * ps.u[i] + ps.w[i] * ps.w[i]);
-    amax2 = std::max(amax2, ax_[i] * ax_[i] + az_[i] * az_[i]);
-  }
-  info.max_accel = std::sqrt(amax2);
-  const double h = state.discretisation.h;
-  const double dt = state.time_step.dt(h, params_.c0 + std::sqrt(umax2), state.fluid.nu, info.max_accel);
   const double half = 0.5 * dt;
+  const double *ax = ctx.ax.data(), *az = ctx.az.data(), *drag = ctx.drag.data();
+  if (stage == 0) {  // predictor: half a step with the rates at t^n
 #pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    x0_[i] = ps.x[i];
-    z0_[i] = ps.z[i];
-    u0_[i] = ps.u[i];
-    w0_[i] = ps.w[i];
-    rho0_[i] = ps.rho[i];
-    if (ps.kind[i] == Kind::Inflow) {
-      ps.x[i] += half * ps.u[i];  // prescribed velocity, pressure and density
-    } else {
-      ps.rho[i] += half * drho_[i];
-      apply_eos(ps, i);
+    for (std::size_t i = 0; i < n; ++i) {
+      x0_[i] = ps.x[i];
+      z0_[i] = ps.z[i];
+      u0_[i] = ps.u[i];
+      w0_[i] = ps.w[i];
+      rho0_[i] = ps.rho[i];
+      if (ps.kind[i] == Kind::Inflow) {
+        ps.x[i] += half * ps.u[i];  // prescribed velocity, pressure and density
+      } else {
+        ps.rho[i] += half * drho_[i];
+        apply_eos(ps, i);
+      }
+      if (ps.kind[i] == Kind::Fluid) {
+        const double k = porous ? 1.0 / (1.0 + half * drag[i]) : 1.0;
+        ps.x[i] += half * ps.u[i];
+        ps.z[i] += half * ps.w[i];
+        ps.u[i] = (ps.u[i] + half * ax[i]) * k;
+        ps.w[i] = (ps.w[i] + half * az[i]) * k;
+      }
+      preset_rates(state, ctx, i);
     }
-    if (ps.kind[i] == Kind::Fluid) {
-      const double drag = porous ? 1.0 / (1.0 + half * drag_[i]) : 1.0;
-      ps.x[i] += half * ps.u[i];
-      ps.z[i] += half * ps.w[i];
-      ps.u[i] = (ps.u[i] + half * ax_[i]) * drag;
-      ps.w[i] = (ps.w[i] + half * az_[i]) * drag;
-    }
-    preset_rates(state, i);
+    rates_preset_ = true;
+    ctx.times.mark(Phase::Integration);
+    return 0.0;
   }
-  rates_preset_ = true;
-  times_.mark(Phase::Integration);
-
-  // Corrector: rates at t^{n+1/2}; f^{n+1} = 2 f^{n+1/2} - f^n for every integrated field f.
-  sweep_rates(state);
-  times_.mark(Phase::Rates);
-  double moved2 = 0.0, speed2 = 0.0, drho_max = 0.0;
-  bool finite = true;
-  const double rho_ref = state.fluid.rho0;
-#pragma omp parallel for schedule(static) reduction(max : moved2, speed2, drho_max) reduction(&& : finite)
+  // Corrector: f^{n+1} = 2 f^{n+1/2} - f^n for every integrated field f, with the rates at t^{n+1/2}.
+  double moved2 = 0.0;
+#pragma omp parallel for schedule(static) reduction(max : moved2)
   for (std::size_t i = 0; i < n; ++i) {
     if (ps.kind[i] == Kind::Inflow) {
       ps.x[i] = x0_[i] + dt * u0_[i];
       moved2 = std::max(moved2, u0_[i] * u0_[i]);
-      preset_rates(state, i);
+      preset_rates(state, ctx, i);
       continue;
     }
     ps.rho[i] = rho0_[i] + dt * drho_[i];
-    finite = finite && std::isfinite(ps.rho[i]);
     apply_eos(ps, i);
     if (ps.kind[i] == Kind::Fluid) {
-      const double drag = porous ? 1.0 / (1.0 + half * drag_[i]) : 1.0;
-      const double uh = (u0_[i] + half * ax_[i]) * drag, wh = (w0_[i] + half * az_[i]) * drag;
+      const double k = porous ? 1.0 / (1.0 + half * drag[i]) : 1.0;
+      const double uh = (u0_[i] + half * ax[i]) * k, wh = (w0_[i] + half * az[i]) * k;
       ps.x[i] = state.domain.wrap_x(x0_[i] + dt * uh);
       ps.z[i] = state.domain.wrap_z(z0_[i] + dt * wh);
-      ps.u[i] = porous ? 2.0 * uh - u0_[i] : u0_[i] + dt * ax_[i];
-      ps.w[i] = porous ? 2.0 * wh - w0_[i] : w0_[i] + dt * az_[i];
-      const double sh = std::max(uh * uh + wh * wh, 0.25 * (u0_[i] * u0_[i] + w0_[i] * w0_[i]));
-      moved2 = std::max(moved2, sh);
-      speed2 = std::max(speed2, ps.u[i] * ps.u[i] + ps.w[i] * ps.w[i]);
-      drho_max = std::max(drho_max, std::abs(ps.rho[i] / rho_ref - 1.0));
-      finite = finite && std::isfinite(ps.u[i]) && std::isfinite(ps.w[i]) && std::isfinite(ps.x[i]) &&
-               std::isfinite(ps.z[i]);
+      ps.u[i] = porous ? 2.0 * uh - u0_[i] : u0_[i] + dt * ax[i];
+      ps.w[i] = porous ? 2.0 * wh - w0_[i] : w0_[i] + dt * az[i];
+      moved2 = std::max(moved2, std::max(uh * uh + wh * wh, 0.25 * (u0_[i] * u0_[i] + w0_[i] * w0_[i])));
     }
-    preset_rates(state, i);
+    preset_rates(state, ctx, i);
   }
   rates_preset_ = true;
-  times_.mark(Phase::Integration);
-  nl.add_displacement(dt * std::sqrt(moved2));
-  info.dt = dt;
-  info.max_speed = std::sqrt(speed2);
-  info.max_density_variation = drho_max;
-  info.finite = finite && std::isfinite(dt);
-  state.time += dt;
-  ++state.step;
-  return info;
+  ctx.times.mark(Phase::Integration);
+  return dt * std::sqrt(moved2);
 }
 
 std::string WcsphScheme::summary() const {
@@ -254,25 +230,16 @@ std::string WcsphScheme::summary_toml() const {
   return s;
 }
 
-void WcsphScheme::snapshot_fields(const SimState& state, std::vector<io::ScalarField>& fields) {
-  if (state.turbulence) stress_.add_snapshot_field(state.particles.size(), fields);
-}
-
-void WcsphScheme::save(io::CheckpointWriter& w) const {
-  io::CheckpointWriter stress = w.section("turbulent_stress");
-  stress_.save(stress);
-}
-
 void WcsphScheme::load(const io::CheckpointReader& r) {
-  stress_.load(r.section("turbulent_stress"));
+  (void)r;
   rates_preset_ = false;
 }
 
 std::size_t WcsphScheme::bytes() const {
   std::size_t b = 0;
-  for (const auto* v : {&drho_, &ax_, &az_, &x0_, &z0_, &u0_, &w0_, &rho0_, &drag_, &p_pair_, &rho_diff_})
+  for (const auto* v : {&drho_, &x0_, &z0_, &u0_, &w0_, &rho0_, &p_pair_, &rho_diff_})
     b += v->capacity() * sizeof(double);
-  return b + stress_.bytes() + correction_.bytes();
+  return b + correction_.bytes();
 }
 
 }  // namespace gs::wcsph

@@ -9,7 +9,6 @@
 #include "equations/kernel_correction.hpp"
 #include "equations/shepard.hpp"
 #include "sim/pressure_scheme.hpp"
-#include "sim/turbulent_stress.hpp"
 #include "wcsph/equation_of_state.hpp"
 #include "wcsph/hydrostatic_split.hpp"
 
@@ -28,7 +27,7 @@ struct Parameters {
   std::optional<double> hydrostatic_split_level;
   // delta of the density diffusion term (delta-SPH, not in the paper); 0: off.
   double density_diffusion = 0.0;
-  // Options of issue 6 (docs/model-choices.md), off by default: the corrected kernel gradient of
+  // Options beyond the paper (docs/model-choices.md), off by default: the corrected kernel gradient of
   // Khayyer et al. (2008) in the viscous and turbulent terms, the Taylor-series-consistent pressure
   // gradient instead of Eq. (2)'s symmetric one, the determinant below which L falls back to the
   // identity and the truncation above which the pressure keeps Eq. (2)'s form (kernel_correction.hpp).
@@ -44,17 +43,23 @@ class WcsphScheme final : public PressureScheme {
   explicit WcsphScheme(Parameters p)
       : params_(p), correction_(p.correction_min_determinant, p.correction_max_truncation) {}
   [[nodiscard]] std::string_view name() const override { return "wcsph"; }
-  void initialise(SimState& state) override;
-  StepInfo advance(SimState& state) override;
+  void initialise(SimState& state, StepContext& ctx) override;
+  // The predictor and the corrector.
+  [[nodiscard]] int stages() const override { return 2; }
+  void reordered(const std::vector<std::uint32_t>& order) override;
+  // Every shepard_interval steps, the Shepard filter and Eq. (3).
+  void begin_step(SimState& state, StepContext& ctx) override;
+  // Rates at t^n (stage 0) and t^{n+1/2} (stage 1): one pair sweep, the hydrostatic split's body force and
+  // Eq. (8) at the hydrostatic-pressure open boundaries.
+  void forces(SimState& state, StepContext& ctx, int stage) override;
+  [[nodiscard]] double signal_speed(double max_flow_speed) const override { return params_.c0 + max_flow_speed; }
+  // Stage 0: the predictor's half step; stage 1: the corrector.
+  double integrate(SimState& state, StepContext& ctx, int stage, double dt) override;
   [[nodiscard]] std::string summary() const override;
   [[nodiscard]] std::string summary_toml() const override;
   [[nodiscard]] std::size_t bytes() const override;
-  // With a turbulence closure: "modelled_shear_stress", rho nu_t (du/dz + dw/dx) = -tau_xz (Pa),
-  // from the last sweep (zero before the first step).
-  void snapshot_fields(const SimState& state, std::vector<io::ScalarField>& fields) override;
-  // The turbulent stress. The other arrays are set afresh each step: the preset rates are the body
-  // force alone, which the first sweep after a load presets again to the same values.
-  void save(io::CheckpointWriter& w) const override;
+  // Nothing carries over beyond the driver's turbulent stress: the preset rates are the body force
+  // alone, which the first sweep after a load presets again to the same values.
   void load(const io::CheckpointReader& r) override;
   [[nodiscard]] const Parameters& parameters() const { return params_; }
 
@@ -64,27 +69,23 @@ class WcsphScheme final : public PressureScheme {
   void update_pressure(ParticleSet& ps) const;
   // Rates start from the body force (gravity on fluid, nothing on walls); the integration loops
   // preset them for the next sweep so that no separate pass is needed.
-  void preset_rates(const SimState& state, std::size_t i);
-  // Adds the pair terms of Eqs. (1)-(2) to the preset rates.
-  void sweep_rates(SimState& state);
+  void preset_rates(const SimState& state, StepContext& ctx, std::size_t i);
   template <class Group>
-  void sweep_pairs(SimState& state);
+  void sweep_pairs(SimState& state, StepContext& ctx);
   // Before a sweep: the split's pair pressure and the density the diffusion smooths, as configured.
   void prepare_pair_fields(const SimState& state);
   // After a sweep: the split's hydrostatic part as a body force.
-  void add_hydrostatic_force(const SimState& state);
+  void add_hydrostatic_force(const SimState& state, StepContext& ctx);
   [[nodiscard]] HydrostaticSplit split(const SimState& state) const;
   void resize(std::size_t n);
 
   Parameters params_;
   EquationOfState eos_{0.0, 0.0};
   ShepardFilter shepard_;
-  KernelCorrection correction_;                   // L per particle, when an option of issue 6 needs it
-  std::vector<double> drho_, ax_, az_;            // rates of change
+  KernelCorrection correction_;                   // L per particle, when an option needs it
+  std::vector<double> drho_;                      // rate of change of density (the accelerations are the driver's)
   std::vector<double> x0_, z0_, u0_, w0_, rho0_;  // state at the start of the step
-  bool rates_preset_ = false;                     // drho_, ax_, az_ hold the body force, ready for a sweep
-  std::vector<double> drag_;                      // K_v + K_d |u^n| per particle, 1/s (porous media only)
-  TurbulentStressField stress_;                   // with a turbulence closure
+  bool rates_preset_ = false;                     // drho_ and the accelerations hold the body force
   std::vector<double> rho_diff_;                  // density the diffusion term smooths, less its hydrostatic part
   std::vector<double> p_pair_;                    // pressure the pair terms see under a hydrostatic split
 };

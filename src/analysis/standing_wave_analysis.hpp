@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <string>
 
-#include "analysis/standing_wave.hpp"
+#include "observers/standing_wave.hpp"
 
 namespace gs {
 

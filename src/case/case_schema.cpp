@@ -1,5 +1,9 @@
 #include "case/case_schema.hpp"
 
+#include <fmt/format.h>
+
+#include "sim/styles.hpp"
+
 namespace gs {
 
 namespace {
@@ -188,40 +192,6 @@ void inflow_section(config::Schema& s) {
       .when("geometry.type", open_channel);
 }
 
-void outflow_section(config::Schema& s) {
-  s.section_doc("outflow",
-                "The imaginary-wall outflow (paper Section 4.2, Eq. 8): `layers` columns of fixed imaginary "
-                "particles beyond X_out at spacing l0 with hydrostatic pressure up to the wall height H_ow; fluid "
-                "past X_out leaves. The paper tunes H_ow by trial (90 to 100 % of z_ws - z_b); `control = "
-                "\"auto\"` adjusts it during the spin-up instead: every `control_interval` the wall rises by "
-                "`control_gain` times the drop of the water surface from X_l to X_r, and it freezes once the drop "
-                "and the change of depth at X_m have stayed below `control_tolerance` for `control_settle` "
-                "intervals, or at `spin_up`.");
-  s.real("outflow.wall_height", 0.0, "m", "H_ow above z_b (the start value under control); 0: 0.95 (z_ws - z_b)",
-         Range{}.at_least(0))
-      .when("geometry.type", open_channel);
-  s.integer("outflow.layers", 3, "-", "columns of imaginary particles (paper: 3)", Range{}.at_least(1).at_most(10))
-      .when("geometry.type", open_channel);
-  s.string("outflow.control", "fixed", {"fixed", "auto"}, "keep H_ow, or adjust it during the spin-up")
-      .when("geometry.type", open_channel);
-  s.string("outflow.relaxing_factor", "linear", {"linear", "none"},
-           "F_o of Eq. (8) (WCSPH): linear, (X_out - x_a)/2h as in the paper; none, F_o = 1 (not in the paper: with "
-           "the linear factor the depth hardly responds to H_ow here; docs/model-choices.md)")
-      .when("geometry.type", open_channel);
-  const std::vector<std::string> automatic{"auto"};
-  s.real("outflow.control_interval", 1.0, "s", "time between adjustments of H_ow", Range{}.above(0))
-      .when("outflow.control", automatic);
-  s.real("outflow.control_gain", 0.5, "-", "rise of H_ow per unit drop of the surface from X_l to X_r",
-         Range{}.above(0).at_most(5))
-      .when("outflow.control", automatic);
-  s.real("outflow.control_tolerance", 0.002, "m", "surface drop and depth change counted as steady", Range{}.above(0))
-      .when("outflow.control", automatic);
-  s.integer("outflow.control_settle", 3, "-", "steady intervals in a row before H_ow freezes", Range{}.at_least(1))
-      .when("outflow.control", automatic);
-  s.real("outflow.spin_up", 25.0, "s", "H_ow freezes at this time at the latest", Range{}.above(0))
-      .when("outflow.control", automatic);
-}
-
 void analysis_section(config::Schema& s) {
   s.section_doc("analysis",
                 "What `gravelsph analyse` measures in an open-channel run (paper Sections 5.1 and 5.3-5.5): the "
@@ -255,8 +225,14 @@ void numerics_section(config::Schema& s) {
                 "Discretisation and time stepping (paper Section 5: l0 = 5 mm, h = 1.2 l0, cubic spline, CFL 0.125). "
                 "The time step is dt = min(cfl h / (c0 + |u|max), viscous_number h^2 / nu, force_number "
                 "sqrt(h / |a|max), max_time_step).");
-  s.string("numerics.scheme", "wcsph", {"wcsph", "isph"},
-           "pressure scheme: wcsph, the paper's weakly compressible one, or isph, the projection on a mesh");
+  std::vector<std::string> schemes;
+  std::string described = "pressure scheme:";
+  for (const SchemeStyle& style : scheme_styles()) {
+    schemes.emplace_back(style.name);
+    described += fmt::format(" {}, {};", style.name, style.description);
+  }
+  described.back() = '.';
+  s.string("numerics.scheme", schemes.front(), schemes, described);
   s.real("numerics.particle_spacing", std::nullopt, "m", "clear-water particle spacing l0", Range{}.above(0));
   s.real("numerics.smoothing_ratio", 1.2, "-", "smoothing length over particle spacing, h / l0",
          Range{}.at_least(1.0).at_most(3.0));
@@ -274,9 +250,6 @@ void numerics_section(config::Schema& s) {
   s.real("numerics.force_number", 0.25, "-", "coefficient of the body-force time-step limit",
          Range{}.above(0).at_most(1));
   s.real("numerics.max_time_step", 1.0, "s", "upper bound of the time step", Range{}.above(0));
-  s.real("numerics.max_density_variation", 0.2, "-",
-         "the run stops as unstable once |rho/rho0 - 1| of a fluid particle exceeds this", Range{}.above(0))
-      .when("numerics.scheme", {"wcsph"});
   s.real("numerics.neighbour_skin", 0.1, "-",
          "extra neighbour-search radius as a fraction of the support; the list is rebuilt once particles may have "
          "moved half of it",
@@ -292,130 +265,6 @@ void numerics_section(config::Schema& s) {
          "uncorrected gradient; used by numerics.kernel_gradient_correction and wcsph.pressure_gradient = "
          "\"corrected\"",
          Range{}.above(0));
-}
-
-void wcsph_section(config::Schema& s) {
-  s.section_doc("wcsph",
-                "The weakly compressible scheme (paper Eqs. 1-3, predictor-corrector). The speed of sound keeps "
-                "density variations under 1 % when it is ten times the largest flow speed; with `sound_speed = 0` "
-                "it is `sound_speed_factor` times the case's reference speed (sqrt(2 g H) for a column or tank of "
-                "depth H, the centre-line speed F L^2/(8 nu) for Poiseuille flow).");
-  s.real("wcsph.sound_speed", 0.0, "m/s", "speed of sound c0; 0 picks it from the reference speed",
-         Range{}.at_least(0));
-  s.real("wcsph.sound_speed_factor", 10.0, "-", "c0 over the reference speed when sound_speed = 0",
-         Range{}.above(1).at_most(1000));
-  s.boolean("wcsph.clamp_wall_density", true,
-            "keep wall particles at or above rho0, so that a wall never pulls fluid (as DualSPHysics does); "
-            "inactive under water");
-  s.boolean("wcsph.hydrostatic_split", false,
-            "below wcsph.hydrostatic_split_level the pressure term sees P less the hydrostatic increment, which "
-            "acts as a body force instead (an exact split that cuts the lattice's pressure shear stress; not in "
-            "the paper, docs/model-choices.md)");
-  s.real("wcsph.hydrostatic_split_level", 0.0, "m", "level z_s of the hydrostatic split (needed when it is on)")
-      .derived();
-  s.real("wcsph.density_diffusion", 0.0, "-",
-         "delta of the density diffusion term of delta-SPH (Molteni & Colagrossi 2009), typically 0.1; not in "
-         "the paper; with a hydrostatic split it smooths only the density's deviation from hydrostatic; 0: off",
-         Range{}.at_least(0));
-  s.string("wcsph.pressure_gradient", "symmetric", {"symmetric", "corrected"},
-           "symmetric: Eq. (2)'s first term, -sum_b m_b/phi_b (P_a + P_b)/(rho_a rho_b) grad_a W_ab; corrected: the "
-           "Taylor-series-consistent -(1/rho_a) sum_b V_b (P_b - P_a) L_a grad_a W_ab with the kernel correction "
-           "L_a of numerics.kernel_gradient_correction, exact for linear P, not momentum-conserving, no skeleton "
-           "share (bed.skeleton_pressure_force does not apply), blended into Eq. (2) where the support is truncated or "
-           "disordered; still water gains kinetic energy after 1 s without particle shifting; not in the paper "
-           "(docs/model-choices.md)");
-  s.real("wcsph.pressure_gradient_max_truncation", 0.01, "-",
-         "with pressure_gradient = \"corrected\", each share of particle a is (1 - w) Eq. (2) + w the consistent "
-         "form with w = max(0, 1 - h_a |sum_b V_b grad_a W_ab| / this): h |sum_b V_b grad W| is 0 inside a regular "
-         "lattice, 0.56 on the top row of a free surface and 0.034 on the second; the consistent form's self term "
-         "is unstable where it is not small (docs/model-choices.md)",
-         Range{}.above(0));
-  s.integer("wcsph.shepard_interval", 30, "-", "steps between Shepard density filters (0: never)", Range{}.at_least(0));
-}
-
-void isph_section(config::Schema& s) {
-  s.section_doc("isph",
-                "The incompressible scheme (not in the paper): a projection (Shao & Lo 2003) whose pressure Poisson "
-                "equation div(phi / (rho (1 + dt K)) grad p) = div(phi u*) / dt is solved on a background mesh with "
-                "a ghost-fluid free surface (docs/model-choices.md, \"Incompressible scheme\"). The time step has no "
-                "speed of sound: numerics.cfl applies to the flow speed.");
-  s.string("isph.linear_solver", "cholmod", {"cholmod", "petsc"},
-           "cholmod: SuiteSparse's sparse Cholesky (direct); petsc: PETSc KSP on a DMDA, also under mpirun");
-  s.string("isph.petsc_options", "", {},
-           "PETSc options database entries for the solve (default -ksp_type cg -pc_type hypre -ksp_rtol 1e-10), "
-           "e.g. \"-pc_type gamg -ksp_rtol 1e-8\"");
-  s.real("isph.mesh_spacing", 0.0, "m", "side of the mesh cells; 0: the particle spacing l0", Range{}.at_least(0));
-  s.real("isph.mesh_headroom", 0.0, "m",
-         "mesh above the highest particle of the start; fluid above the mesh falls freely", Range{}.at_least(0));
-  s.real("isph.volume_relaxation_time", 0.5, "s",
-         "time over which the projection removes a cell's volume excess (stops volume drift; the fraction "
-         "min(1, dt / time) per step); 0: off",
-         Range{}.at_least(0));
-  s.string("isph.pressure_equation", "mesh", {"mesh", "particle"},
-           "where the pressure Poisson equation is solved: mesh, the background mesh above; particle, on the "
-           "particles (issue 6; clear water or a porous bed; free-surface particles p = 0, walls by hydrostatic "
-           "extrapolation, inflow dummies and the imaginary wall as known pressures; a shear flow needs "
-           "shifting.type = \"optimised\"; docs/model-choices.md, \"Particle pressure Poisson "
-           "equation\"). isph.linear_solver picks SuiteSparse (UMFPACK for this unsymmetric matrix) or PETSc "
-           "(default -ksp_type gmres -pc_type ilu, right preconditioning, rtol 1e-10)");
-  const std::vector<std::string> particle{"particle"};
-  s.string("isph.ppe_source", "standard", {"standard", "higher_order"},
-           "source of the particle PPE: standard, (rho0/dt) sum_b V_b u*_ba . grad W (Cummins & Rudman 1999); "
-           "higher_order, the kernel-exact rate of the kernel density with the corrected kernel gradient (after "
-           "Khayyer & Gotoh 2009), exact for linear velocity fields")
-      .when("isph.pressure_equation", particle);
-  s.string("isph.ppe_laplacian", "standard", {"standard", "higher_order"},
-           "Laplacian of the particle PPE: standard, 2 sum_b V_b p_ab F r^2/(r^2 + eta^2) (Shao & Lo 2003); "
-           "higher_order, sum_b V_b p_ba (W'' - W'/r)/2, from the divergence of the kernel's gradient (after "
-           "Khayyer & Gotoh 2010)")
-      .when("isph.pressure_equation", particle);
-  s.boolean("isph.ppe_linear_correction", true,
-            "make the particle PPE's Laplacian exact for linear fields, lap(p) - grad p . sum_b V_b k_ab r_ba with "
-            "the corrected gradient (zero in a full lattice; near the free surface it removes the +6 % error of "
-            "the second row that lifts the surface)")
-      .when("isph.pressure_equation", particle);
-  s.real("isph.ppe_divergence_feedback", 0.1, "-",
-         "fraction beta of the divergence of u^n in the particle PPE's source, D(u* - (1 - beta) u^n): 1 is the "
-         "textbook D(u*), which fed the correction's residual divergence back and sent the dam break apart at "
-         "t = 0.09 s; 0 removes only what this step's forces add",
-         Range{}.at_least(0).at_most(1))
-      .when("isph.pressure_equation", particle);
-  s.real("isph.ppe_wall_stop_distance", 0.5, "l0",
-         "fluid particles closer than this to a wall particle lose their velocity towards it (a free-surface "
-         "particle has p = 0 and nothing else holds it off a wall); 0: off",
-         Range{}.at_least(0).at_most(1))
-      .when("isph.pressure_equation", particle);
-  s.boolean("isph.error_compensation", false,
-            "add the error-compensating source of Khayyer & Gotoh (2011) to the particle PPE: |eps| D - |dt D| "
-            "eps/dt, eps the kernel density's relative error, where the support is full")
-      .when("isph.pressure_equation", particle);
-  s.real("isph.free_surface_threshold", 1.5, "-",
-         "a fluid particle is on the free surface (p = 0) where div r = -sum_b V_b F r^2 is below this (2 in "
-         "the bulk; Lee et al. 2008)",
-         Range{}.above(0).at_most(2))
-      .when("isph.pressure_equation", particle);
-}
-
-void shifting_section(config::Schema& s) {
-  s.section_doc("shifting",
-                "Particle shifting (not in the paper; issue 6), for either scheme: at the end of every step fluid "
-                "particles move by delta r = -D grad C down the gradient of their concentration C = sum V_b W_ab, "
-                "with D = coefficient h U_max dt, and u, w, p and rho follow to first order (docs/model-choices.md, "
-                "\"Particle shifting\"). Off by default: the paper's scheme has none.");
-  s.string("shifting.type", "none", {"none", "fickian", "optimised"},
-           "none; fickian: Lind et al. (2012), the shift normal to the free surface dropped for free-surface "
-           "particles; optimised: Khayyer, Gotoh & Shimizu (2017a), dropped for every particle within one kernel "
-           "support of the free surface");
-  const std::vector<std::string> on{"fickian", "optimised"};
-  s.real("shifting.coefficient", 2.0, "-", "A of the diffusion coefficient D = A h U_max dt (Skillen et al. 2013)",
-         Range{}.above(0).at_most(10))
-      .when("shifting.type", on);
-  s.real("shifting.max_shift", 0.2, "-", "largest shift in one step, in particle spacings l0",
-         Range{}.above(0).at_most(1))
-      .when("shifting.type", on);
-  s.real("shifting.surface_concentration", 0.8, "-",
-         "a fluid particle whose concentration C is below this lies on the free surface", Range{}.above(0).below(1))
-      .when("shifting.type", on);
 }
 
 void output_section(config::Schema& s) {
@@ -444,12 +293,11 @@ config::Schema make_schema() {
   turbulence_section(s);
   flow_section(s);
   inflow_section(s);
-  outflow_section(s);
+  for (const FixStyle& style : fix_styles())
+    if (style.add_options) style.add_options(s);
   fluid_section(s);
   numerics_section(s);
-  wcsph_section(s);
-  isph_section(s);
-  shifting_section(s);
+  for (const SchemeStyle& style : scheme_styles()) style.add_options(s);
   output_section(s);
   analysis_section(s);
   return s;

@@ -6,18 +6,14 @@
 #include <optional>
 #include <stdexcept>
 
-#include "analysis/dam_break.hpp"
-#include "analysis/open_channel_series.hpp"
-#include "analysis/standing_wave.hpp"
-#include "boundaries/imaginary_wall.hpp"
-#include "boundaries/porous_inflow.hpp"
+#include "observers/dam_break.hpp"
+#include "observers/open_channel_series.hpp"
+#include "observers/standing_wave.hpp"
+#include "sim/styles.hpp"
 #include "case/bed_setup.hpp"
 #include "column/column_model.hpp"
 #include "geometry/layouts.hpp"
 #include "geometry/open_channel.hpp"
-#include "isph/isph_scheme.hpp"
-#include "sim/particle_shifting.hpp"
-#include "wcsph/wcsph_scheme.hpp"
 
 namespace gs {
 
@@ -155,35 +151,6 @@ OpenChannelSpec open_channel_spec(const config::CaseFile& c, const BedClosures& 
 
 namespace {
 
-// The porous inflow and the imaginary-wall outflow of an open channel.
-void add_open_boundaries(const config::CaseFile& c, const OpenChannelSpec& spec, const OpenChannelGeometry& g,
-                         SimState& state) {
-  state.fixes.add(std::make_unique<PorousInflow>(InflowSpec{
-      g.x_in, g.column_spacing, spec.inflow_layers, g.inflow_velocity, c.real("inflow.ramp_time"), g.inflow_surface}));
-  OutflowSpec out;
-  out.x_out = g.x_out;
-  out.z_b = spec.z_b;
-  out.wall_height = c.real("outflow.wall_height") > 0.0 ? c.real("outflow.wall_height") : 0.95 * (spec.z_ws - spec.z_b);
-  out.spacing = state.discretisation.l0;
-  out.layers = static_cast<int>(c.integer("outflow.layers"));
-  out.pressure_force = c.string("numerics.scheme") == "wcsph";
-  out.relaxing_factor = c.string("outflow.relaxing_factor") == "linear";
-  if (c.string("outflow.control") == "auto") {
-    OutflowControl k;
-    k.x_l = g.x_l;
-    k.x_m = g.x_m;
-    k.x_r = g.x_r;
-    k.interval = c.real("outflow.control_interval");
-    k.gain = c.real("outflow.control_gain");
-    k.tolerance = c.real("outflow.control_tolerance");
-    k.settle = static_cast<int>(c.integer("outflow.control_settle"));
-    k.spin_up = c.real("outflow.spin_up");
-    k.z_floor = spec.z_c;
-    out.control = k;
-  }
-  state.fixes.add(std::make_unique<ImaginaryWallOutflow>(out));
-}
-
 Layout build_layout(const config::CaseFile& c, const FluidProperties& fluid, double l0,
                     const std::optional<BedClosures>& bed, const std::optional<PorousMedium>& medium) {
   const WallSpec walls{l0, static_cast<int>(c.integer("geometry.wall_layers"))};
@@ -221,45 +188,6 @@ Layout build_layout(const config::CaseFile& c, const FluidProperties& fluid, dou
 
 KernelType kernel_type(const std::string& name) {
   return name == "wendland_c2" ? KernelType::WendlandC2 : KernelType::CubicSpline;
-}
-
-std::unique_ptr<PressureScheme> make_scheme(const config::CaseFile& c, double reference_speed) {
-  if (c.string("numerics.scheme") == "isph") {
-    isph::Parameters p;
-    p.linear_solver = c.string("isph.linear_solver");
-    p.petsc_options = c.string("isph.petsc_options");
-    p.mesh_spacing = c.real("isph.mesh_spacing");
-    p.mesh_headroom = c.real("isph.mesh_headroom");
-    p.volume_relaxation_time = c.real("isph.volume_relaxation_time");
-    p.kernel_gradient_correction = c.boolean("numerics.kernel_gradient_correction");
-    p.correction_min_determinant = c.real("numerics.kernel_correction_min_determinant");
-    p.pressure_equation = c.string("isph.pressure_equation");
-    if (p.pressure_equation == "particle") {
-      p.ppe.higher_order_source = c.string("isph.ppe_source") == "higher_order";
-      p.ppe.higher_order_laplacian = c.string("isph.ppe_laplacian") == "higher_order";
-      p.ppe.error_compensation = c.boolean("isph.error_compensation");
-      p.ppe.linear_laplacian = c.boolean("isph.ppe_linear_correction");
-      p.ppe_divergence_feedback = c.real("isph.ppe_divergence_feedback");
-      p.wall_stop_distance = c.real("isph.ppe_wall_stop_distance");
-      p.ppe.surface_threshold = c.real("isph.free_surface_threshold");
-    }
-    return std::make_unique<isph::IsphScheme>(p);
-  }
-  wcsph::Parameters p;
-  p.c0 = c.real("wcsph.sound_speed");
-  if (p.c0 == 0.0) p.c0 = c.real("wcsph.sound_speed_factor") * reference_speed;
-  if (!(p.c0 > 0.0))
-    throw config::CaseError(
-        {c.locate("wcsph.sound_speed", "the case has no reference speed (no driving force): give the speed of sound")});
-  p.shepard_interval = static_cast<int>(c.integer("wcsph.shepard_interval"));
-  p.clamp_wall_density = c.boolean("wcsph.clamp_wall_density");
-  p.density_diffusion = c.real("wcsph.density_diffusion");
-  if (c.boolean("wcsph.hydrostatic_split")) p.hydrostatic_split_level = c.real("wcsph.hydrostatic_split_level");
-  p.kernel_gradient_correction = c.boolean("numerics.kernel_gradient_correction");
-  p.corrected_pressure_gradient = c.string("wcsph.pressure_gradient") == "corrected";
-  p.correction_min_determinant = c.real("numerics.kernel_correction_min_determinant");
-  p.correction_max_truncation = c.real("wcsph.pressure_gradient_max_truncation");
-  return std::make_unique<wcsph::WcsphScheme>(p);
 }
 
 }  // namespace
@@ -315,19 +243,10 @@ CaseSetup set_up(const config::CaseFile& c) {
       for (std::size_t i = 0; i < ps.size(); ++i)
         if (ps.kind[i] == Kind::Fluid) ps.u[i] = interpolate_profile(p, ps.z[i]);
     }
-    if (c.string("numerics.scheme") == "wcsph" && type == "uniform_channel")
-      s.warnings.push_back(
-          "with WCSPH the free flow of a uniform channel runs slower than the column model's (9 % of the surface "
-          "velocity at l0 = 5 mm, 18 % at 10 mm; docs/verification.md); the isph scheme follows it within 2 to 6 %");
-    if (c.string("numerics.scheme") == "isph" && c.string("isph.pressure_equation") == "particle" &&
-        c.string("shifting.type") != "optimised")
-      s.warnings.push_back(
-          "without optimised shifting the particle pressure equation's particles lose their order in a shear flow: "
-          "the uniform channel over B1 collapses after about 7 s at l0 = 7.5 mm, the open channel B1-Q90 within 1 s "
-          "at 10 mm; shifting.type = \"optimised\" runs them (docs/model-choices.md, \"Shear flow needs particle "
-          "shifting\")");
   }
-  s.scheme = make_scheme(c, layout.reference_speed);
+  const SchemeStyle& scheme = scheme_style(c.string("numerics.scheme"));
+  s.scheme = scheme.make(c, layout.reference_speed);
+  if (scheme.warn) scheme.warn(c, s.warnings);
   s.end_time = c.real("numerics.end_time");
   s.output.snapshot_interval = c.real("output.snapshot_interval");
   s.output.diagnostics_interval = c.real("output.diagnostics_interval");
@@ -337,18 +256,11 @@ CaseSetup set_up(const config::CaseFile& c) {
   for (const auto& p : c.points("output.probes")) s.output.probes.push_back(p);
   s.output.case_text = c.text();
 
-  if (const std::string& shift = c.string("shifting.type"); shift != "none")
-    s.state->fixes.add(std::make_unique<ParticleShifting>(ShiftingSpec{
-        shift == "optimised" ? ShiftingType::Optimised : ShiftingType::Fickian, c.real("shifting.coefficient"),
-        c.real("shifting.max_shift"), c.real("shifting.surface_concentration")}));
-  if (open) {
-    if (c.string("numerics.scheme") == "isph" && c.real("isph.mesh_headroom") < 0.05)
-      s.warnings.push_back(
-          "isph.mesh_headroom is under 0.05 m: the surface rises over the inflow zone, and where it reaches the "
-          "top of the mesh the projection goes unstable (the bed files set 0.25 m)");
-    add_open_boundaries(c, open_channel_spec(c, *bed), *open, *s.state);
-    s.observers.push_back(open_channel_observer(*s.state, *open));
-  }
+  std::optional<OpenChannelSpec> open_spec;
+  if (open) open_spec = open_channel_spec(c, *bed);
+  StyleContext ctx{*s.state, open_spec ? &*open_spec : nullptr, open ? &*open : nullptr};
+  for (const FixStyle& fix : fix_styles()) fix.add(c, ctx);
+  if (open) s.observers.push_back(open_channel_observer(*s.state, *open, bed->z_b));
   if (type == "standing_wave") s.observers.push_back(standing_wave_observer(c.real("geometry.tank_length")));
   if (type == "dam_break")
     s.observers.push_back({"front.csv",

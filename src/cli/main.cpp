@@ -25,7 +25,7 @@
 #include "config/case_file.hpp"
 #include "io/csv_writer.hpp"
 #include "io/run_folder.hpp"
-#include "mesh/solvers.hpp"
+#include "sim/styles.hpp"
 
 namespace {
 
@@ -100,14 +100,13 @@ int launched_ranks() {
 bool is_worker_rank(const gs::config::CaseFile& c) {
   const int ranks = launched_ranks();
   if (ranks == 1) return false;
-  // The particle pressure equation is solved whole on every rank: nothing to share.
-  if (c.string("numerics.scheme") != "isph" || c.string("isph.linear_solver") != "petsc" ||
-      c.string("isph.pressure_equation") != "mesh")
+  const gs::SchemeStyle& scheme = gs::scheme_style(c.string("numerics.scheme"));
+  if (!scheme.shares_ranks || !scheme.shares_ranks(c))
     throw std::runtime_error(fmt::format(
         "started on {} MPI ranks: only numerics.scheme = \"isph\" with isph.linear_solver = \"petsc\" and the mesh "
         "pressure equation shares its work between ranks; run this case without mpirun",
         ranks));
-  return gs::mesh::petsc_rank() != 0;
+  return scheme.rank() != 0;
 }
 
 // What `run` is asked to do: a case into a new folder, or the continuation of a run folder.
@@ -185,7 +184,7 @@ int run(const RunArgs& a) {
     if (launched_ranks() == 1) throw;
     // The other ranks wait in a collective solve: stop them all.
     std::cerr << "error: " << e.what() << '\n';
-    gs::mesh::abort_ranks(1);
+    if (const auto& scheme = gs::scheme_style(c.string("numerics.scheme")); scheme.abort_ranks) scheme.abort_ranks(1);
     throw;
   }
 }
@@ -235,7 +234,7 @@ int run_writer(const RunArgs& a, const gs::config::CaseFile& c, gs::CaseSetup& s
       fmt::format("{} at t = {:.6g} s after {} steps in {:.1f} s: {:.3g} M particle-steps/s, dt {:.3g} to {:.3g} s",
                   r.interrupted ? "interrupted" : "finished", r.end_time, r.steps, r.wall_seconds,
                   r.particle_steps_per_second / 1e6, r.min_dt, r.max_dt));
-  if (s.scheme->name() == "wcsph")  // the incompressible scheme keeps rho0
+  if (r.max_density_variation > 0.0)  // an incompressible scheme keeps rho0
     log.line(fmt::format("largest density variation |rho/rho0 - 1| = {:.3g} %", 100.0 * r.max_density_variation));
   if (r.max_density_variation > 0.05)
     log.line(
@@ -243,7 +242,7 @@ int run_writer(const RunArgs& a, const gs::config::CaseFile& c, gs::CaseSetup& s
                     "short peak at a wall impact is usual, a lasting one (diagnostics.csv) means c0 is too low; raise "
                     "wcsph.sound_speed_factor or wcsph.sound_speed",
                     100.0 * r.max_density_variation));
-  const auto& t = s.scheme->times();
+  const auto& t = runner.times();
   std::string where = "time per phase:";
   for (std::size_t p = 0; p < gs::phase_names.size(); ++p)
     if (t.seconds(static_cast<gs::Phase>(p)) > 0.0)

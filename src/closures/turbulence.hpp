@@ -12,11 +12,6 @@ namespace gs {
 
 enum class TurbulenceModel { MixingLength, Smagorinsky, None };
 
-// Velocity gradient of a particle: d(u, w)/d(x, z).
-struct VelocityGradient {
-  double dudx, dudz, dwdx, dwdz;
-};
-
 struct TurbulenceClosure {
   TurbulenceModel model = TurbulenceModel::MixingLength;
   MixingLength mixing;              // Eq. (7), for MixingLength

@@ -1,7 +1,7 @@
 #pragma once
 // The pair terms of Eq. (2) and the closure's velocity gradient with the corrected kernel gradient of
 // Khayyer, Gotoh & Shao (2008) (kernel_correction.hpp), and the Taylor-series-consistent pressure
-// gradient; options of the studies of issue 6 (docs/model-choices.md). Each is its counterpart in
+// gradient; options beyond the paper (docs/model-choices.md). Each is its counterpart in
 // sph_terms.hpp or velocity_gradient.hpp with grad_a W_ab replaced by L_a grad_a W_ab in a's share and
 // grad_b W_ba by L_b grad_b W_ba in b's. The shares of a pair then no longer cancel: the terms trade
 // exact conservation of linear momentum for first-order consistency.

@@ -18,22 +18,17 @@ void KernelCorrection::invert(const ParticleSet& ps, double h, const std::vector
   std::size_t fallbacks = 0, symmetric = 0;
 #pragma omp parallel for schedule(static) reduction(+ : fallbacks, symmetric)
   for (std::size_t i = 0; i < n; ++i) {
-    const double a = xx_[i], b = xz_[i], d = zz_[i], det = a * d - b * b;
-    const bool fluid = ps.kind[i] == Kind::Fluid, corrected = fluid && det >= min_det_;
+    const bool fluid = ps.kind[i] == Kind::Fluid;
+    const std::optional<CorrectionMatrix> L =
+        fluid ? invert_moments(xx_[i], xz_[i], zz_[i], min_det_) : std::optional<CorrectionMatrix>();
     const double trunc = (scale.empty() ? h : h * scale[i]) * std::hypot(sx_[i], sz_[i]);
-    consistent_[i] = corrected ? std::max(0.0, 1.0 - trunc / max_trunc_) : 0.0;
-    fallbacks += fluid && !corrected;
+    consistent_[i] = L ? std::max(0.0, 1.0 - trunc / max_trunc_) : 0.0;
+    fallbacks += fluid && !L;
     symmetric += fluid && consistent_[i] == 0.0;
-    if (!corrected) {
-      xx_[i] = 1.0;
-      xz_[i] = 0.0;
-      zz_[i] = 1.0;
-      continue;
-    }
-    const double inv = 1.0 / det;
-    xx_[i] = d * inv;
-    xz_[i] = -b * inv;
-    zz_[i] = a * inv;
+    const CorrectionMatrix m = L.value_or(CorrectionMatrix{1.0, 0.0, 1.0});
+    xx_[i] = m.xx;
+    xz_[i] = m.xz;
+    zz_[i] = m.zz;
   }
   fallbacks_ = fallbacks;
   symmetric_pressure_ = symmetric;

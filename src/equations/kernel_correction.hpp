@@ -1,6 +1,6 @@
 #pragma once
-// The corrected kernel gradient of Khayyer, Gotoh & Shao (2008), after Bonet & Lok (1999); an option of
-// the studies of issue 6 (docs/model-choices.md, "Options of the studies (issue 6)"):
+// The corrected kernel gradient of Khayyer, Gotoh & Shao (2008), after Bonet & Lok (1999); an option
+// beyond the paper (docs/model-choices.md):
 //   L_a = M_a^-1,  M_a = sum_b V_b (x_b - x_a) (x) grad_a W_ab,  V_b = m_b / (rho_b phi_b),
 // and a pair term uses L_a grad_a W_ab in place of grad_a W_ab. As grad_a W_ab = F r_ab and
 // x_b - x_a = -r_ab, M_a = -sum_b V_b F r_ab (x) r_ab is symmetric, and so is L_a: three numbers per
@@ -19,16 +19,13 @@
 // w_a = max(0, 1 - h_a |S_a| / max_truncation) of the consistent form against Eq. (2)'s (0 also where L_a
 // fell back).
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "equations/pair_loop.hpp"
+#include "equations/tensors.hpp"
 
 namespace gs {
-
-// A symmetric 2x2 matrix.
-struct CorrectionMatrix {
-  double xx, xz, zz;
-};
 
 // Read access to the per-particle matrices (structure of arrays).
 struct CorrectionView {
@@ -48,6 +45,14 @@ struct CorrectedGradients {
 inline CorrectedGradients corrected_gradients(const Pair& pr, const CorrectionMatrix& la, const CorrectionMatrix& lb) {
   const double gx = pr.F * pr.dx, gz = pr.F * pr.dz;
   return {la.xx * gx + la.xz * gz, la.xz * gx + la.zz * gz, lb.xx * gx + lb.xz * gz, lb.xz * gx + lb.zz * gz};
+}
+
+// L = M^-1 of a symmetric moment matrix M = (xx, xz, zz), or nothing where det M is below min_determinant.
+inline std::optional<CorrectionMatrix> invert_moments(double xx, double xz, double zz, double min_determinant) {
+  const double det = xx * zz - xz * xz;
+  if (!(det >= min_determinant)) return std::nullopt;
+  const double inv = 1.0 / det;
+  return CorrectionMatrix{zz * inv, -xz * inv, xx * inv};
 }
 
 class KernelCorrection {

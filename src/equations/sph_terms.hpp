@@ -2,6 +2,7 @@
 // Pair terms of the SPHAM equations (paper Eqs. 1 and 2), with porosity in every term.
 // Each returns the share of particle a and of particle b of one pair, so that a pair is evaluated once.
 #include "equations/pair_loop.hpp"
+#include "equations/tensors.hpp"
 
 namespace gs {
 
@@ -85,11 +86,6 @@ inline VectorShare laminar_viscous_term(const Side& A, const Side& B, const Pair
   const double fu = 2.0 * (A.phi * A.u - B.phi * B.u), fw = 2.0 * (A.phi * A.w - B.phi * B.w);
   return {B.m * k * (su + fu), B.m * k * (sw + fw), A.m * k * (su - fu), A.m * k * (sw - fw)};
 }
-
-// Symmetric 2D stress tensor (xx, xz, zz), e.g. the sub-particle-scale turbulent stress.
-struct Stress {
-  double xx, xz, zz;
-};
 
 // Eq. (2), fourth term: - sum_b m_b/phi_b grad_a W_ab . (phi_a tau_a + phi_b tau_b)/(rho_a rho_b).
 inline VectorShare stress_term(const Side& A, const Side& B, const Stress& ta, const Stress& tb, const Pair& pr,

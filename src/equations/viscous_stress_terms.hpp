@@ -2,7 +2,7 @@
 // The viscous part of Eq. (2) for one pair, as both schemes' equation groups add it: the laminar
 // viscous term, and with WithStress the turbulent stress term and the pair's share of the velocity
 // gradient that the closure reads. With CorrectedGradient every term uses the corrected kernel
-// gradients g (corrected_terms.hpp, an option of issue 6) instead of grad W.
+// gradients g (corrected_terms.hpp, an option) instead of grad W.
 #include "equations/corrected_terms.hpp"
 #include "equations/velocity_gradient.hpp"
 

@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "analysis/diagnostics.hpp"
+#include "observers/diagnostics.hpp"
 
 namespace gs {
 
@@ -68,7 +68,7 @@ void RunOutputs::record(SimState& state, double dt) {
   }
 }
 
-void RunOutputs::snapshot(const SimState& state, PressureScheme& scheme) {
+void RunOutputs::snapshot(const SimState& state, StepDriver& driver) {
   ++counts_.snapshots;
   if (!snapshots_) return;
   const auto& ps = state.particles;
@@ -81,7 +81,7 @@ void RunOutputs::snapshot(const SimState& state, PressureScheme& scheme) {
   snap.z = ps.z;
   snap.scalars = {
       {"density", "kg/m^3", ps.rho}, {"pressure", "Pa", ps.p}, {"mass", "kg/m", ps.m}, {"porosity", "-", ps.phi}};
-  scheme.snapshot_fields(state, snap.scalars);
+  driver.snapshot_fields(state, snap.scalars);
   snap.vectors = {{"velocity", "m/s", ps.u, ps.w}};
   snap.ints = {{"kind", kind_}};
   snapshots_->write(snap);

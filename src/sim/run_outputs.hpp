@@ -10,6 +10,7 @@
 #include "io/snapshot_writer.hpp"
 #include "sim/pressure_scheme.hpp"
 #include "sim/runner.hpp"
+#include "sim/step_driver.hpp"
 
 namespace gs {
 
@@ -26,7 +27,7 @@ class RunOutputs {
   RunOutputs(const OutputPlan& plan, const std::vector<Observer>& observers, std::optional<OutputCounts> resumed);
   // One row of every series at the state's time, dt being the step that led there.
   void record(SimState& state, double dt);
-  void snapshot(const SimState& state, PressureScheme& scheme);
+  void snapshot(const SimState& state, StepDriver& driver);
   [[nodiscard]] const OutputCounts& counts() const { return counts_; }
 
  private:

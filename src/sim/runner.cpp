@@ -34,7 +34,7 @@ void install_stop_handler() {
 }
 
 Runner::Runner(SimState& state, PressureScheme& scheme, OutputPlan plan, io::Log& log)
-    : state_(state), scheme_(scheme), plan_(std::move(plan)), log_(log) {}
+    : state_(state), scheme_(scheme), driver_(scheme), plan_(std::move(plan)), log_(log) {}
 
 namespace {
 
@@ -91,8 +91,7 @@ struct LoopState {
 }  // namespace
 
 RunSummary Runner::run(double end_time, bool progress_on_terminal) {
-  state_.fixes.setup(state_);
-  scheme_.initialise(state_);
+  driver_.initialise(state_);
   log_.line(scheme_.summary());
   // The domain that fluid must stay in is the set-up's, also when a checkpoint then replaces the state.
   const StabilityGuard guard(state_, limits_);
@@ -100,8 +99,8 @@ RunSummary Runner::run(double end_time, bool progress_on_terminal) {
   if (!resume_from_.empty()) {
     const io::CheckpointReader r(resume_from_);
     load_state(r.section("state"), state_);
-    scheme_.load(r.section("scheme"));
-    loop.load(r.section("runner"), scheme_.times());
+    driver_.load(r.section("scheme"));
+    loop.load(r.section("runner"), driver_.times());
     log_.line(fmt::format("resumed from t = {:.9g} s (step {})", state_.time, state_.step));
   }
   RunOutputs out(plan_, observers_, resume_from_.empty() ? std::nullopt : std::optional<OutputCounts>(loop.outputs));
@@ -111,8 +110,9 @@ RunSummary Runner::run(double end_time, bool progress_on_terminal) {
     for (const auto& o : observers_)
       if (o.note)
         if (const std::string text = o.note(state_); !text.empty()) log_.line(text);
+    if (const std::string text = state_.fixes.notes(state_); !text.empty()) log_.line(text);
   };
-  auto snapshot = [&] { out.snapshot(state_, scheme_); };
+  auto snapshot = [&] { out.snapshot(state_, driver_); };
   if (resume_from_.empty()) {
     record();
     snapshot();
@@ -139,8 +139,8 @@ RunSummary Runner::run(double end_time, bool progress_on_terminal) {
     io::write_checkpoint(plan_.dir / "checkpoint.h5", [&](io::CheckpointWriter& w) {
       io::CheckpointWriter state = w.section("state"), scheme = w.section("scheme"), runner = w.section("runner");
       save_state(state, state_);
-      scheme_.save(scheme);
-      loop.save(runner, scheme_.times());
+      driver_.save(scheme);
+      loop.save(runner, driver_.times());
     });
     checkpointed.emplace(state_.step, state_.time);
   };
@@ -168,8 +168,7 @@ RunSummary Runner::run(double end_time, bool progress_on_terminal) {
       interrupted = true;
       break;
     }
-    const StepInfo info = scheme_.advance(state_);
-    state_.fixes.end_of_step(state_);
+    const StepInfo info = driver_.step(state_);
     loop.last_dt = info.dt;
     loop.min_dt = std::min(loop.min_dt, info.dt);
     loop.max_dt = std::max(loop.max_dt, info.dt);
@@ -222,7 +221,7 @@ RunSummary Runner::run(double end_time, bool progress_on_terminal) {
   sum.max_density_variation = loop.max_density_variation;
   const std::size_t particle_bytes = state_.particles.size() * (8 * sizeof(double) + sizeof(Kind));
   sum.bytes_per_particle =
-      sum.particles ? (particle_bytes + state_.neighbours.bytes() + scheme_.bytes()) / sum.particles : 0;
+      sum.particles ? (particle_bytes + state_.neighbours.bytes() + driver_.bytes()) / sum.particles : 0;
   return sum;
 }
 

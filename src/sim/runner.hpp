@@ -13,6 +13,7 @@
 #include "io/log.hpp"
 #include "sim/pressure_scheme.hpp"
 #include "sim/stability.hpp"
+#include "sim/step_driver.hpp"
 
 namespace gs {
 
@@ -56,10 +57,13 @@ class Runner {
   // files are continued. The summary counts the whole run, steps and wall time before it included.
   void resume_from(std::filesystem::path checkpoint) { resume_from_ = std::move(checkpoint); }
   RunSummary run(double end_time, bool progress_on_terminal);
+  // Where the wall time of the steps went (of the whole run when resumed).
+  [[nodiscard]] const PhaseTimes& times() const { return driver_.times(); }
 
  private:
   SimState& state_;
   PressureScheme& scheme_;
+  StepDriver driver_;
   OutputPlan plan_;
   io::Log& log_;
   std::vector<Observer> observers_;

@@ -5,7 +5,7 @@
 #include <optional>
 #include <string>
 
-#include "sim/pressure_scheme.hpp"
+#include "sim/step_driver.hpp"
 
 namespace gs {
 

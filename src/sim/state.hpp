@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <optional>
 
-#include "boundaries/fix.hpp"
+#include "fixes/fix.hpp"
 #include "closures/porous_medium.hpp"
 #include "closures/turbulence.hpp"
 #include "kernel/kernel.hpp"
@@ -60,7 +60,7 @@ struct SimState {
   std::optional<PorousMedium> porous;
   // The sub-particle-scale turbulence closure, if any (Section 3.3).
   std::optional<TurbulenceClosure> turbulence;
-  // Open boundaries and other fixes (boundaries/fix.hpp).
+  // Open boundaries and other fixes (fixes/fix.hpp).
   Fixes fixes;
   double time = 0.0;
   std::uint64_t step = 0;

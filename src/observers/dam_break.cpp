@@ -1,8 +1,8 @@
-#include "analysis/dam_break.hpp"
+#include "observers/dam_break.hpp"
 
 #include <algorithm>
 
-#include "analysis/water_level.hpp"
+#include "observers/water_level.hpp"
 
 namespace gs {
 

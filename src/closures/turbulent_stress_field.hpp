@@ -1,12 +1,13 @@
 #pragma once
-// The sub-particle-scale stress field both schemes carry from sweep to sweep (Section 3.3): a sweep
+// The sub-particle-scale stress field every scheme carries from sweep to sweep (Section 3.3): a sweep
 // reads the stress of the previous one and sums the velocity gradient that gives the next.
 #include <cstdint>
 #include <vector>
 
+#include "closures/turbulence.hpp"
 #include "io/checkpoint.hpp"
 #include "io/snapshot_writer.hpp"
-#include "sim/state.hpp"
+#include "particles/particle_set.hpp"
 
 namespace gs {
 
@@ -15,7 +16,7 @@ class TurbulentStressField {
   // Before a sweep: the gradient zeroed, the stress sized (zero for new particles).
   void begin_sweep(std::size_t n);
   // After it: the stress of every fluid particle from its gradient (zero on the others).
-  void finish_sweep(const SimState& state);
+  void finish_sweep(const ParticleSet& ps, const TurbulenceClosure& closure);
   // Carries the stress along when the neighbour list reorders the particles.
   void permute(const std::vector<std::uint32_t>& order);
   // "modelled_shear_stress", rho nu_t (du/dz + dw/dx) = -tau_xz (Pa), from the last sweep.
@@ -36,9 +37,5 @@ class TurbulentStressField {
   std::vector<VelocityGradient> grad_;
   std::vector<double> shear_out_;
 };
-
-// The porosity of every fluid particle from its elevation, and its drag rate K = K_v + K_d |u| (Eq. 6)
-// into drag (0 for the other particles).
-void update_porosity_and_drag(SimState& state, std::vector<double>& drag);
 
 }  // namespace gs

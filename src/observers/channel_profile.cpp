@@ -1,4 +1,4 @@
-#include "analysis/channel_profile.hpp"
+#include "observers/channel_profile.hpp"
 
 #include <algorithm>
 #include <cmath>

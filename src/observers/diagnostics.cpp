@@ -1,8 +1,8 @@
-#include "analysis/diagnostics.hpp"
+#include "observers/diagnostics.hpp"
 
 #include <cmath>
 
-#include "analysis/point_average.hpp"
+#include "observers/point_average.hpp"
 
 namespace gs {
 

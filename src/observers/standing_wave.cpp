@@ -1,10 +1,10 @@
-#include "analysis/standing_wave.hpp"
+#include "observers/standing_wave.hpp"
 
 #include <cmath>
 #include <limits>
 #include <numbers>
 
-#include "analysis/water_level.hpp"
+#include "observers/water_level.hpp"
 
 namespace gs {
 

@@ -16,7 +16,7 @@
 // counted as mass lost through the inlet.
 #include <cstddef>
 
-#include "boundaries/fix.hpp"
+#include "fixes/fix.hpp"
 
 namespace gs {
 
@@ -39,8 +39,12 @@ class PorousInflow final : public Fix {
   // Checks that the state has dummies and sets their velocity.
   void setup(SimState& state) override;
   void before_neighbour_build(SimState& state) override;
+  // The inflow region upstream of X_in as a prescribed-velocity boundary at the state's time.
+  void open_boundaries(const SimState& state, std::vector<OpenBoundary>& out) const override;
   // The velocity of the dummies and of any fluid in the inflow region for the next step.
   void end_of_step(SimState& state) override;
+  // What the inflow let in, and what left back upstream past the inlet threshold.
+  void flux(BoundaryFlux& sum) const override;
   // The mass and particle counts (the dummies themselves are particles of the state).
   void save(io::CheckpointWriter& w) const override;
   void load(const io::CheckpointReader& r) override;

@@ -1,11 +1,10 @@
 #pragma once
 // The imaginary-wall outflow of Section 4.2. Beyond the outlet line X_out stand `layers` columns of
 // fixed imaginary particles at spacing l0 (volume l0^2, porosity 1) from the bottom z_b up to the wall
-// height H_ow, with hydrostatic pressure P_o = rho0 g (z_b + H_ow - z_o). They act only on the pressure
-// gradient of the fluid particles a within 2 h_a of X_out, Eq. (8):
-//   Xi_a = - sum_o (1/rho_a) F_o dV_o grad_a W_ao (P_a + P_o),   F_o = (X_out - x_a) / (2 h_a),
-// so that the wall's weight fades to nothing as a particle reaches the line; particles past X_out
-// leave the domain (Kind::Removed at the next neighbour build) and their mass is counted.
+// height H_ow, with hydrostatic pressure P_o = rho0 g (z_b + H_ow - z_o) (boundaries/open_boundary.hpp,
+// ImaginaryLattice). The fix publishes that lattice as a hydrostatic-pressure open boundary, which each
+// scheme imposes its own way (WCSPH through Eq. 8's force); particles past X_out leave the domain
+// (Kind::Removed at the next neighbour build) and their mass is counted.
 //
 // H_ow is fixed (the paper tunes it by trial to 90-100 % of the experimental depth), or adjusted
 // during a spin-up (OutflowControl): every interval the wall rises by gain times the drop of the
@@ -18,7 +17,7 @@
 #include <cstddef>
 #include <optional>
 
-#include "boundaries/fix.hpp"
+#include "fixes/fix.hpp"
 
 namespace gs {
 
@@ -39,13 +38,8 @@ struct OutflowSpec {
   double spacing = 0.0;      // l0
   int layers = 3;
   std::optional<OutflowControl> control;
-  // Eq. (8)'s force on the fluid; the incompressible scheme turns it off: its mesh takes the wall's
-  // hydrostatic pressure as open-boundary cells instead, its particle equation the imaginary particles
-  // as neighbours of known pressure (for_each_imaginary).
-  bool pressure_force = true;
-  // Eq. (8)'s relaxing factor F_o = (X_out - x_a) / 2h (the paper's); false: F_o = 1, the wall's full
-  // weight up to the line (outflow.relaxing_factor = "none", docs/model-choices.md).
-  bool relaxing_factor = true;
+  // Eq. (8)'s relaxing factor (outflow.relaxing_factor, docs/model-choices.md).
+  RelaxingFactor relaxing_factor = RelaxingFactor::Linear;
 };
 
 class ImaginaryWallOutflow final : public Fix {
@@ -53,8 +47,13 @@ class ImaginaryWallOutflow final : public Fix {
   explicit ImaginaryWallOutflow(const OutflowSpec& spec);
   [[nodiscard]] std::string_view name() const override { return "imaginary_wall_outflow"; }
   void before_neighbour_build(SimState& state) override;
-  void after_force(const SimState& state, double* ax, double* az) override;
+  // The wall as a hydrostatic-pressure boundary beyond X_out, at its present height.
+  void open_boundaries(const SimState& state, std::vector<OpenBoundary>& out) const override;
   void end_of_step(SimState& state) override;
+  // What left past X_out.
+  void flux(BoundaryFlux& sum) const override;
+  // Once, when the controlled wall froze: the height it found, and whether the surface was level.
+  std::string note(const SimState& state) override;
   // The outflow counts, the wall height and its controller.
   void save(io::CheckpointWriter& w) const override;
   void load(const io::CheckpointReader& r) override;
@@ -72,26 +71,8 @@ class ImaginaryWallOutflow final : public Fix {
   [[nodiscard]] const std::array<double, 3>& surface() const { return surface_; }
   [[nodiscard]] const OutflowSpec& spec() const { return spec_; }
 
-  // The imaginary particles within `reach` of (x, z), in columns at X_out + (c + 1/2) l0 and rows at
-  // z_b + j l0, j = 1..rows (the wall's surface half a spacing above the top row): fn(dx, dz, z_o) with
-  // r_a - r_o = (dx, dz). Each has volume l0^2 and the hydrostatic pressure pressure(z_o).
-  template <class Fn>
-  void for_each_imaginary(double x, double z, double reach, Fn&& fn) const {
-    const double l0 = spec_.spacing;
-    const int rows = static_cast<int>(std::floor(height_ / l0 - 0.5 + 1e-9));
-    const int j_lo = std::max(1, static_cast<int>(std::floor((z - reach - spec_.z_b) / l0)));
-    const int j_hi = std::min(rows, static_cast<int>(std::ceil((z + reach - spec_.z_b) / l0)));
-    for (int c = 0; c < spec_.layers; ++c) {
-      const double dx = x - (spec_.x_out + (c + 0.5) * l0);
-      if (dx * dx >= reach * reach) continue;
-      for (int j = j_lo; j <= j_hi; ++j) {
-        const double z_o = spec_.z_b + j * l0, dz = z - z_o;
-        if (dx * dx + dz * dz < reach * reach) fn(dx, dz, z_o);
-      }
-    }
-  }
-  // P_o = rho0 g (z_b + H_ow - z_o), for rho0 g = rho_g.
-  [[nodiscard]] double pressure(double rho_g, double z_o) const { return rho_g * (spec_.z_b + height_ - z_o); }
+  // The lattice of imaginary particles at the present wall height.
+  [[nodiscard]] ImaginaryLattice lattice() const { return {spec_.x_out, spec_.z_b, height_, spec_.spacing, spec_.layers}; }
 
  private:
   void adjust(SimState& state);
@@ -104,6 +85,7 @@ class ImaginaryWallOutflow final : public Fix {
   double frozen_at_ = -1.0;
   double next_adjustment_ = 0.0;
   int steady_ = 0;
+  bool freeze_noted_ = false;
   std::array<double, 3> surface_;
 };
 

@@ -1,4 +1,4 @@
-#include "sim/particle_shifting.hpp"
+#include "fixes/particle_shifting.hpp"
 
 #include <algorithm>
 #include <cmath>

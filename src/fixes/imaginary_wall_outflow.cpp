@@ -1,11 +1,13 @@
-#include "boundaries/imaginary_wall.hpp"
+#include "fixes/imaginary_wall_outflow.hpp"
+
+#include <fmt/format.h>
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
 
-#include "analysis/water_level.hpp"
+#include "observers/water_level.hpp"
 #include "sim/state.hpp"
 
 namespace gs {
@@ -27,36 +29,15 @@ void ImaginaryWallOutflow::before_neighbour_build(SimState& state) {
   }
 }
 
-void ImaginaryWallOutflow::after_force(const SimState& state, double* ax, double* az) {
-  if (!spec_.pressure_force) return;
-  const auto& ps = state.particles;
-  const double h = state.discretisation.h, l0 = spec_.spacing, dv = l0 * l0;
-  const double rho_g = state.fluid.rho0 * std::abs(state.fluid.gz);
-  const std::vector<double>& scale = state.neighbours.smoothing_scale();
-  const std::size_t n = ps.size();
-  with_kernel(state.discretisation.kernel, h, [&](const auto& kernel) {
-    using Kernel = std::decay_t<decltype(kernel)>;
-#pragma omp parallel for schedule(static)
-    for (std::size_t a = 0; a < n; ++a) {
-      if (ps.kind[a] != Kind::Fluid) continue;
-      const double sa = scale.empty() ? 1.0 : scale[a];
-      const double gap = spec_.x_out - ps.x[a];
-      if (gap <= 0.0 || gap >= 2.0 * h * sa) continue;
-      const double F_o = spec_.relaxing_factor ? gap / (2.0 * h * sa) : 1.0;
-      // The pair's smoothing length is the mean of the two, as in the pair loop (porosity 1: scale 1).
-      const double sab = 0.5 * (sa + 1.0);
-      const Kernel k(h * sab, kernel.inv_h / sab);
-      double sx = 0.0, sz = 0.0;
-      for_each_imaginary(ps.x[a], ps.z[a], k.support(), [&](double dx, double dz, double z_o) {
-        const double f = k.F(std::sqrt(dx * dx + dz * dz)) * (ps.p[a] + pressure(rho_g, z_o));
-        sx += f * dx;
-        sz += f * dz;
-      });
-      const double c = -F_o * dv / ps.rho[a];  // Eq. (8)
-      ax[a] += c * sx;
-      az[a] += c * sz;
-    }
-  });
+void ImaginaryWallOutflow::open_boundaries(const SimState& state, std::vector<OpenBoundary>& out) const {
+  (void)state;
+  OpenBoundary b;
+  b.kind = OpenBoundaryKind::HydrostaticPressure;
+  b.line = spec_.x_out;
+  b.surface = spec_.z_b + height_;
+  b.lattice = lattice();
+  b.relaxing_factor = spec_.relaxing_factor;
+  out.push_back(b);
 }
 
 void ImaginaryWallOutflow::end_of_step(SimState& state) {
@@ -79,6 +60,27 @@ void ImaginaryWallOutflow::adjust(SimState& state) {
     frozen_ = true;
     frozen_at_ = state.time;
   }
+}
+
+void ImaginaryWallOutflow::flux(BoundaryFlux& sum) const {
+  sum.particles_out += count_out_;
+  sum.mass_out += mass_out_;
+}
+
+std::string ImaginaryWallOutflow::note(const SimState& state) {
+  (void)state;
+  if (!spec_.control || !frozen_ || freeze_noted_) return {};
+  freeze_noted_ = true;
+  const OutflowControl& c = *spec_.control;
+  return fmt::format(
+      "imaginary wall: H_ow frozen at {:.4f} m at t = {:.4g} s ({}); the surface fell {:.1f} mm from X_l to X_r at "
+      "the last adjustment",
+      height_, frozen_at_,
+      froze_level() ? fmt::format("surface level and depth steady within {:.1f} mm for {} adjustments",
+                                  1e3 * c.tolerance, c.settle)
+                    : fmt::format("end of the spin-up, before the surface was level and the depth steady within {:.1f} mm",
+                                  1e3 * c.tolerance),
+      1e3 * (surface_[0] - surface_[2]));
 }
 
 void ImaginaryWallOutflow::save(io::CheckpointWriter& w) const {

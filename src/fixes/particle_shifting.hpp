@@ -1,6 +1,6 @@
 #pragma once
 // Particle shifting: a fix that moves fluid particles down the gradient of their concentration at the
-// end of every step, to undo the disorder that Lagrangian motion builds up (not in the paper; issue 6).
+// end of every step, to undo the disorder that Lagrangian motion builds up (not in the paper).
 //
 // Fickian shifting (Lind, Xu, Stansby & Rogers 2012), with the diffusion coefficient of Skillen, Lind,
 // Stansby & Rogers (2013):
@@ -21,7 +21,7 @@
 #include <string_view>
 #include <vector>
 
-#include "boundaries/fix.hpp"
+#include "fixes/fix.hpp"
 
 namespace gs {
 

@@ -1,9 +1,9 @@
-#include "analysis/water_level.hpp"
+#include "observers/water_level.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-#include "analysis/point_average.hpp"
+#include "observers/point_average.hpp"
 
 namespace gs {
 

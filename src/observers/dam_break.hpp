@@ -6,7 +6,7 @@ namespace gs {
 
 struct DamBreakFront {
   double front;  // surge-front distance from the back wall: the rightmost fluid particle, m (a at t = 0)
-  // Residual column height: the water level (analysis/water_level.hpp) one kernel support (2h) from the
+  // Residual column height: the water level (observers/water_level.hpp) one kernel support (2h) from the
   // back wall, where the kernel is no longer truncated by the wall, m.
   double column_height;
 };

@@ -13,9 +13,10 @@ namespace gs {
 // this is the superficial flux phi u integrated over the depth).
 double section_discharge(const ParticleSet& ps, double x, double width);
 
-// The observer; the fixes must be in the state already. The balance is
+// The observer, from what the state's fixes let through (Fixes::flux) and the height of its
+// hydrostatic-pressure open boundary. The balance is
 //   fluid mass - (fluid mass at the start + mass in - mass out - mass back through the inlet),
 // zero to round-off when nothing is lost or duplicated.
-Observer open_channel_observer(const SimState& state, const OpenChannelGeometry& geometry);
+Observer open_channel_observer(const SimState& state, const OpenChannelGeometry& geometry, double z_b);
 
 }  // namespace gs

@@ -1,4 +1,4 @@
-#include "boundaries/porous_inflow.hpp"
+#include "fixes/porous_inflow.hpp"
 
 #include <stdexcept>
 
@@ -29,6 +29,15 @@ void PorousInflow::set_velocity(SimState& state) const {
   }
 }
 
+void PorousInflow::open_boundaries(const SimState& state, std::vector<OpenBoundary>& out) const {
+  OpenBoundary b;
+  b.kind = OpenBoundaryKind::PrescribedVelocity;
+  b.line = spec_.x_in;
+  b.surface = spec_.surface;
+  b.velocity = spec_.velocity_at(state.time);
+  out.push_back(b);
+}
+
 void PorousInflow::end_of_step(SimState& state) { set_velocity(state); }
 
 void PorousInflow::before_neighbour_build(SimState& state) {
@@ -52,6 +61,13 @@ void PorousInflow::before_neighbour_build(SimState& state) {
     ps.u.back() = u;
     ps.p.back() = ps.p[i];
   }
+}
+
+void PorousInflow::flux(BoundaryFlux& sum) const {
+  sum.particles_in += count_in_;
+  sum.mass_in += mass_in_;
+  sum.particles_back += count_back_;
+  sum.mass_back += mass_back_;
 }
 
 void PorousInflow::save(io::CheckpointWriter& w) const {

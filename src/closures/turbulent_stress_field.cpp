@@ -1,4 +1,4 @@
-#include "sim/turbulent_stress.hpp"
+#include "closures/turbulent_stress_field.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -11,9 +11,7 @@ void TurbulentStressField::begin_sweep(std::size_t n) {
   tau_.resize(n, Stress{0.0, 0.0, 0.0});
 }
 
-void TurbulentStressField::finish_sweep(const SimState& state) {
-  const auto& ps = state.particles;
-  const TurbulenceClosure& closure = *state.turbulence;
+void TurbulentStressField::finish_sweep(const ParticleSet& ps, const TurbulenceClosure& closure) {
   const std::size_t n = ps.size();
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i)
@@ -51,23 +49,6 @@ void TurbulentStressField::load(const io::CheckpointReader& r) {
     throw std::runtime_error(r.path().string() + ": the turbulent stress is not three components per particle");
   tau_.resize(flat.size() / 3);
   for (std::size_t i = 0; i < tau_.size(); ++i) tau_[i] = {flat[3 * i], flat[3 * i + 1], flat[3 * i + 2]};
-}
-
-void update_porosity_and_drag(SimState& state, std::vector<double>& drag) {
-  auto& ps = state.particles;
-  const PorousMedium& medium = *state.porous;
-  const std::size_t n = ps.size();
-  drag.resize(n);
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    if (ps.kind[i] != Kind::Fluid) {
-      drag[i] = 0.0;
-      continue;
-    }
-    ps.phi[i] = medium.porosity(ps.x[i], ps.z[i]);
-    const auto k = medium.drag(ps.x[i], ps.z[i], ps.phi[i]);
-    drag[i] = k.kv + k.kd * std::hypot(ps.u[i], ps.w[i]);
-  }
 }
 
 }  // namespace gs
