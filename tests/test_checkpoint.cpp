@@ -1,7 +1,8 @@
-// Checkpoints and the stops of an unstable run: a checkpoint restores the particles, the neighbour
-// list and the fixes exactly; a failed write leaves the previous checkpoint as it was; the continued
-// CSV series and snapshot index drop what followed the checkpoint; an unstable step stops the run
-// with a message that names the step, the particle and the quantity, and writes no checkpoint of it.
+// Checkpoints and the stops of an unstable run: a checkpoint restores the particles with their ids,
+// the neighbour list and the fixes exactly; a failed write leaves the previous checkpoint as it was;
+// the continued CSV series and snapshot index drop what followed the checkpoint; an unstable step
+// stops the run with a message that names the step, the particle and the quantity, and writes no
+// checkpoint of it.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -94,6 +95,8 @@ void expect_same_particles(const gs::ParticleSet& a, const gs::ParticleSet& b) {
                            &gs::ParticleSet::rho, &gs::ParticleSet::p, &gs::ParticleSet::m, &gs::ParticleSet::phi})
     EXPECT_EQ(a.*field, b.*field);
   EXPECT_EQ(a.kind, b.kind);
+  EXPECT_EQ(a.id, b.id);
+  EXPECT_EQ(a.next_id, b.next_id);
 }
 
 template <class T>
@@ -161,6 +164,24 @@ TEST(Checkpoint, RestoresTheParticlesTheNeighbourListAndTheFixesExactly) {
   expect_same_particles(a->particles, b->particles);
   expect_same_fixes(*a, *b);
   EXPECT_EQ(b->neighbours.partners(), a->neighbours.partners());
+}
+
+TEST(Checkpoint, KeepsTheParticleIdsAndGivesTheSameNewOnes) {
+  TempDir dir;
+  auto a = channel();
+  a->neighbours.build(a->particles, a->domain);
+  for (int k = 0; k < 3; ++k) advance(*a, 0.7 * l0);
+  ASSERT_GT(fix<gs::PorousInflow>(*a).particles_in(), 0u) << "the test should add dummies";
+  save(dir.path() / "checkpoint.h5", *a);
+  auto b = channel();
+  ASSERT_NE(b->particles.next_id, a->particles.next_id);
+  gs::load_state(gs::io::CheckpointReader(dir.path() / "checkpoint.h5").section("state"), *b);
+  EXPECT_EQ(b->particles.id, a->particles.id);
+  EXPECT_EQ(b->particles.next_id, a->particles.next_id);
+  // The dummies added after the resume get the ids the uninterrupted run gives them.
+  advance(*a, 0.7 * l0);
+  advance(*b, 0.7 * l0);
+  EXPECT_EQ(b->particles.id, a->particles.id);
 }
 
 TEST(Checkpoint, AFailedWriteLeavesThePreviousCheckpointIntact) {

@@ -1,8 +1,10 @@
-// Neighbour search: the half pair list holds exactly the pairs a brute-force search finds; the pair loop
-// hands each scaled pair the kernel of its mean smoothing length.
+// Neighbour search: the half pair list holds exactly the pairs a brute-force search finds, and the
+// particles it reorders keep their ids; the pair loop hands each scaled pair the kernel of its mean
+// smoothing length.
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <random>
 #include <set>
@@ -180,6 +182,34 @@ TEST(NeighbourList, SortsParticlesByCell) {
   const double xmin = *std::min_element(ps.x.begin(), ps.x.end());
   for (std::size_t i = 1; i < ps.size(); ++i)
     EXPECT_LE(std::floor((ps.x[i - 1] - xmin) / w), std::floor((ps.x[i] - xmin) / w));
+}
+
+TEST(NeighbourList, ParticlesKeepTheirIdsThroughARebuild) {
+  auto ps = random_particles(2000, 1.0, 1.0, 6, 0.2);
+  ASSERT_EQ(ps.next_id, 2000u);
+  // Before any build, particle i has id i; random_particles stores i in u as well.
+  std::vector<std::array<double, 3>> by_id(ps.size());  // x, z, u of each id
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    ASSERT_EQ(ps.id[i], i);
+    by_id[i] = {ps.x[i], ps.z[i], ps.u[i]};
+  }
+  ps.kind[17] = gs::Kind::Removed;  // dropped by the build, with its id
+  gs::NeighbourList nl(0.05, 0.0);
+  nl.build(ps, gs::Domain{});
+  ASSERT_EQ(ps.size(), 1999u);
+  ASSERT_EQ(ps.id.size(), ps.size());
+  bool reordered = false;
+  std::set<std::uint32_t> seen;
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    const std::uint32_t id = ps.id[i];
+    ASSERT_LT(id, by_id.size());
+    EXPECT_NE(id, 17u);
+    EXPECT_TRUE(seen.insert(id).second) << "id " << id << " twice";
+    EXPECT_EQ((std::array<double, 3>{ps.x[i], ps.z[i], ps.u[i]}), by_id[id]) << "particle " << i << ", id " << id;
+    reordered = reordered || id != i;
+  }
+  EXPECT_TRUE(reordered) << "the build should reorder the particles";
+  EXPECT_EQ(ps.next_id, 2000u) << "a build gives no ids";
 }
 
 TEST(NeighbourList, BlocksWriteOnlyToThemselvesAndTheNext) {

@@ -84,6 +84,30 @@ TEST(PorousInflow, DummiesThatCrossTheInflowLineBecomeFluidAndAreReplacedAtTheTh
   EXPECT_NEAR(std::accumulate(ps.m.begin(), ps.m.end(), 0.0), mass_before + inflow.mass_in(), 1e-12);
 }
 
+TEST(PorousInflow, ReplacementDummiesGetFreshIdsAndConvertedOnesKeepTheirs) {
+  const double spacing = 0.0115;
+  const int layers = 3, rows = 4;
+  auto state = make_state(inflow_lattice(layers, rows, spacing));
+  gs::PorousInflow inflow({0.0, spacing, layers, 0.4, 0.0});
+  inflow.setup(state);
+  auto& ps = state.particles;
+  const std::vector<std::uint32_t> ids_before = ps.id;
+  const std::uint32_t next_before = ps.next_id;
+  for (auto& x : ps.x) x += 0.6 * spacing;  // the first column crosses X_in
+  inflow.before_neighbour_build(state);
+  ASSERT_EQ(inflow.particles_in(), static_cast<std::size_t>(rows));
+  // The particles that were there keep their ids (they are not reordered here); the replacements
+  // are appended with the next ids, one each, and none is given twice.
+  ASSERT_EQ(ps.size(), ids_before.size() + rows);
+  for (std::size_t i = 0; i < ids_before.size(); ++i) EXPECT_EQ(ps.id[i], ids_before[i]);
+  for (std::size_t i = ids_before.size(); i < ps.size(); ++i) {
+    EXPECT_EQ(ps.kind[i], gs::Kind::Inflow);
+    EXPECT_EQ(ps.id[i], next_before + (i - ids_before.size()));
+  }
+  EXPECT_EQ(ps.next_id, next_before + rows);
+  EXPECT_EQ(std::set<std::uint32_t>(ps.id.begin(), ps.id.end()).size(), ps.size());
+}
+
 TEST(PorousInflow, VelocityRampsFromRestToTheInflowVelocity) {
   const gs::InflowSpec spec{0.0, 0.01, 3, 0.5, 2.0};
   EXPECT_DOUBLE_EQ(spec.velocity_at(0.0), 0.0);

@@ -14,7 +14,7 @@ namespace gs::io {
 namespace {
 
 // Bumped whenever the content changes, so that a run never resumes from a checkpoint it misreads.
-constexpr std::uint64_t format_version = 1;
+constexpr std::uint64_t format_version = 2;
 
 std::string full_name(const std::string& prefix, std::string_view name) { return prefix + std::string(name); }
 
@@ -80,6 +80,11 @@ void CheckpointWriter::reals(std::string_view name, std::span<const double> valu
 
 void CheckpointWriter::bytes(std::string_view name, std::span<const std::uint8_t> values) {
   write_dataset(*file_, full_name(prefix_, name), H5T_STD_U8LE, H5T_NATIVE_UINT8, values.data(), values.size(), false);
+}
+
+void CheckpointWriter::ids(std::string_view name, std::span<const std::uint32_t> values) {
+  write_dataset(*file_, full_name(prefix_, name), H5T_STD_U32LE, H5T_NATIVE_UINT32, values.data(), values.size(),
+                false);
 }
 
 void write_checkpoint(const std::filesystem::path& file, const std::function<void(CheckpointWriter&)>& fill) {
@@ -168,6 +173,10 @@ std::vector<double> CheckpointReader::reals(std::string_view name) const {
 
 std::vector<std::uint8_t> CheckpointReader::bytes(std::string_view name) const {
   return read_values<std::uint8_t>(*file_, full_name(prefix_, name), H5T_NATIVE_UINT8, false);
+}
+
+std::vector<std::uint32_t> CheckpointReader::ids(std::string_view name) const {
+  return read_values<std::uint32_t>(*file_, full_name(prefix_, name), H5T_NATIVE_UINT32, false);
 }
 
 }  // namespace gs::io

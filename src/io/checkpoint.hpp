@@ -28,6 +28,7 @@ class CheckpointWriter {
   void count(std::string_view name, std::uint64_t value);
   void reals(std::string_view name, std::span<const double> values);
   void bytes(std::string_view name, std::span<const std::uint8_t> values);
+  void ids(std::string_view name, std::span<const std::uint32_t> values);
 
  private:
   friend void write_checkpoint(const std::filesystem::path&, const std::function<void(CheckpointWriter&)>&);
@@ -52,6 +53,7 @@ class CheckpointReader {
   [[nodiscard]] std::uint64_t count(std::string_view name) const;
   [[nodiscard]] std::vector<double> reals(std::string_view name) const;
   [[nodiscard]] std::vector<std::uint8_t> bytes(std::string_view name) const;
+  [[nodiscard]] std::vector<std::uint32_t> ids(std::string_view name) const;
   [[nodiscard]] const std::filesystem::path& path() const;
 
  private:

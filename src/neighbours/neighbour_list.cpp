@@ -178,7 +178,7 @@ void NeighbourList::sort_by_cell(ParticleSet& ps, const Domain& domain) {
   fill_.assign(cell_start_.begin(), cell_start_.end() - 1);
   for (std::size_t i = 0; i < n; ++i)
     if (cell_of_[i] != removed) order_[fill_[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
-  ps.permute(order_, scratch_);
+  ps.permute(order_, scratch_, id_scratch_);
   cell_of_.resize(order_.size());
   for (std::size_t c = 0; c < ncell; ++c)
     for (std::uint32_t i = cell_start_[c]; i < cell_start_[c + 1]; ++i) cell_of_[i] = static_cast<std::uint32_t>(c);
@@ -261,7 +261,7 @@ void NeighbourList::build_pairs(const ParticleSet& ps, const Domain& domain) {
 std::size_t NeighbourList::bytes() const {
   return sizeof(std::uint32_t) *
              (cell_start_.capacity() + fill_.capacity() + cell_of_.capacity() + offsets_.capacity() +
-              partners_.capacity() + block_begin_.capacity() + order_.capacity()) +
+              partners_.capacity() + block_begin_.capacity() + order_.capacity() + id_scratch_.capacity()) +
          sizeof(double) * (scratch_.capacity() + scale_.capacity() + x_built_.capacity() + z_built_.capacity());
 }
 

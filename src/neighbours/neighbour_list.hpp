@@ -101,6 +101,7 @@ class NeighbourList {
   std::vector<std::uint32_t> offsets_, partners_, block_begin_;
   std::vector<std::uint32_t> order_;
   std::vector<double> scratch_;
+  std::vector<std::uint32_t> id_scratch_;
   std::vector<double> scale_;              // h_a / h per particle when scaled_
   std::vector<double> x_built_, z_built_;  // the positions of the last build, for checkpoints
 };

@@ -1,20 +1,26 @@
 #include "particles/particle_set.hpp"
 
 #include <algorithm>
+#include <limits>
+#include <stdexcept>
 
 namespace gs {
 
 void ParticleSet::reserve(std::size_t n) {
   for (auto* v : {&x, &z, &u, &w, &rho, &p, &m, &phi}) v->reserve(n);
   kind.reserve(n);
+  id.reserve(n);
 }
 
 void ParticleSet::shrink_to_fit() {
   for (auto* v : {&x, &z, &u, &w, &rho, &p, &m, &phi}) v->shrink_to_fit();
   kind.shrink_to_fit();
+  id.shrink_to_fit();
 }
 
 void ParticleSet::add(Kind k, double x0, double z0, double mass, double density, double porosity) {
+  if (next_id == std::numeric_limits<std::uint32_t>::max())
+    throw std::length_error("ParticleSet: every particle id has been given");
   x.push_back(x0);
   z.push_back(z0);
   u.push_back(0.0);
@@ -24,9 +30,11 @@ void ParticleSet::add(Kind k, double x0, double z0, double mass, double density,
   m.push_back(mass);
   phi.push_back(porosity);
   kind.push_back(k);
+  id.push_back(next_id++);
 }
 
-void ParticleSet::permute(std::span<const std::uint32_t> order, std::vector<double>& scratch) {
+void ParticleSet::permute(std::span<const std::uint32_t> order, std::vector<double>& scratch,
+                          std::vector<std::uint32_t>& id_scratch) {
   const std::size_t n = order.size();  // may be fewer than size(): particles left out are dropped
   for (auto* v : {&x, &z, &u, &w, &rho, &p, &m, &phi}) {
     auto& a = *v;
@@ -38,6 +46,9 @@ void ParticleSet::permute(std::span<const std::uint32_t> order, std::vector<doub
   std::vector<Kind> k(n);
   for (std::size_t i = 0; i < n; ++i) k[i] = kind[order[i]];
   kind.swap(k);
+  id_scratch.resize(n);
+  for (std::size_t i = 0; i < n; ++i) id_scratch[i] = id[order[i]];
+  std::swap(id, id_scratch);
 }
 
 std::size_t ParticleSet::count(Kind k) const {

@@ -26,14 +26,21 @@ struct ParticleSet {
   std::vector<double> m;     // fluid mass (kg per m of width in 2D)
   std::vector<double> phi;   // porosity (-), 1 in clear water
   std::vector<Kind> kind;
+  // Persistent identity: a particle keeps its id while the neighbour builds reorder the arrays, so
+  // that it can be followed from snapshot to snapshot. Ids are given in order of creation and never
+  // reused; next_id is the id of the next particle added.
+  std::vector<std::uint32_t> id;
+  std::uint32_t next_id = 0;
 
   [[nodiscard]] std::size_t size() const { return x.size(); }
   void reserve(std::size_t n);
   void shrink_to_fit();
+  // Appends a particle at rest with zero pressure and the next id.
   void add(Kind k, double x0, double z0, double mass, double density, double porosity = 1.0);
   // Reorders every array so that new index i holds old index order[i]; particles not in order are
-  // dropped. scratch is reused storage.
-  void permute(std::span<const std::uint32_t> order, std::vector<double>& scratch);
+  // dropped. scratch and id_scratch are reused storage.
+  void permute(std::span<const std::uint32_t> order, std::vector<double>& scratch,
+               std::vector<std::uint32_t>& id_scratch);
   [[nodiscard]] std::size_t count(Kind k) const;
 };
 

@@ -220,7 +220,8 @@ RunSummary Runner::run(double end_time, bool progress_on_terminal) {
   sum.min_dt = loop.min_dt > loop.max_dt ? 0.0 : loop.min_dt;
   sum.max_dt = loop.max_dt;
   sum.max_density_variation = loop.max_density_variation;
-  const std::size_t particle_bytes = state_.particles.size() * (8 * sizeof(double) + sizeof(Kind));
+  const std::size_t particle_bytes =
+      state_.particles.size() * (8 * sizeof(double) + sizeof(Kind) + sizeof(std::uint32_t));
   sum.bytes_per_particle =
       sum.particles ? (particle_bytes + state_.neighbours.bytes() + scheme_.bytes()) / sum.particles : 0;
   return sum;

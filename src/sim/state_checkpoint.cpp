@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <array>
+#include <limits>
 #include <stdexcept>
 #include <utility>
 
@@ -11,7 +12,7 @@ namespace gs {
 
 namespace {
 
-// The particle arrays by name (the kinds apart: they are bytes).
+// The particle arrays of reals by name (the kinds are bytes, the ids 32-bit counts).
 template <class Particles>
 auto real_arrays(Particles& ps) {
   using Array = decltype(&ps.x);
@@ -30,6 +31,8 @@ void save_particles(io::CheckpointWriter& w, const ParticleSet& ps) {
   std::vector<std::uint8_t> kind(ps.kind.size());
   std::transform(ps.kind.begin(), ps.kind.end(), kind.begin(), [](Kind k) { return static_cast<std::uint8_t>(k); });
   w.bytes("kind", kind);
+  w.ids("id", ps.id);
+  w.count("next_id", ps.next_id);
 }
 
 // The count comes from the checkpoint: fixes add and remove particles as a run goes.
@@ -48,6 +51,16 @@ void load_particles(const io::CheckpointReader& r, ParticleSet& ps) {
           fmt::format("{}: particle {} is of kind {}, not one a checkpoint holds", r.path().string(), i, kind[i]));
     ps.kind[i] = static_cast<Kind>(kind[i]);
   }
+  ps.id = r.ids("id");
+  if (ps.id.size() != kind.size())
+    throw std::runtime_error(fmt::format("{}: particle array 'id' has {} values for {} particles", r.path().string(),
+                                         ps.id.size(), kind.size()));
+  const std::uint64_t next_id = r.count("next_id");
+  if (next_id > std::numeric_limits<std::uint32_t>::max() ||
+      std::any_of(ps.id.begin(), ps.id.end(), [&](std::uint32_t id) { return id >= next_id; }))
+    throw std::runtime_error(
+        fmt::format("{}: the particle ids are not all below next_id = {}", r.path().string(), next_id));
+  ps.next_id = static_cast<std::uint32_t>(next_id);
 }
 
 }  // namespace

@@ -1,7 +1,7 @@
 #pragma once
-// The state's part of a checkpoint: the particles in their current order, time and step, the
-// neighbour list as of its last build, and the fixes' own state. Fluid properties, domain,
-// discretisation and closures are the case's and come from set-up.
+// The state's part of a checkpoint: the particles in their current order with their ids and the next
+// id, time and step, the neighbour list as of its last build, and the fixes' own state. Fluid
+// properties, domain, discretisation and closures are the case's and come from set-up.
 #include "io/checkpoint.hpp"
 #include "sim/state.hpp"
 
