@@ -27,11 +27,45 @@ struct Particles {
   std::vector<double> u{1.0, 2.0, -3.0};
   std::vector<double> w{-0.5, 0.0, 0.75};
   std::vector<std::int32_t> kind{0, 1, 2};
+  std::vector<std::uint32_t> id{7, 3, 4000000000u};
 
   io::Snapshot snapshot(double time, std::uint64_t step) const {
-    return {time, step, x, z, {{"rho", "kg/m^3", rho}}, {{"velocity", "m/s", u, w}}, {{"kind", kind}}};
+    return {time, step, x, z, {{"rho", "kg/m^3", rho}}, {{"velocity", "m/s", u, w}}, {{"kind", kind}}, id};
   }
 };
+
+// A string attribute of a dataset.
+std::string dataset_attribute(const fs::path& file, const std::string& dataset, const std::string& name) {
+  const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  const hid_t d = H5Dopen2(f, dataset.c_str(), H5P_DEFAULT);
+  const hid_t a = H5Aopen(d, name.c_str(), H5P_DEFAULT);
+  const hid_t type = H5Aget_type(a);
+  std::string text(H5Tget_size(type), '\0');
+  H5Aread(a, type, text.data());
+  H5Tclose(type);
+  H5Aclose(a);
+  H5Dclose(d);
+  H5Fclose(f);
+  return text.substr(0, text.find('\0'));
+}
+
+// The HDF5 class, size in bytes and signedness of a dataset's elements.
+struct ElementType {
+  H5T_class_t type_class;
+  std::size_t size;
+  H5T_sign_t sign;
+};
+
+ElementType element_type(const fs::path& file, const std::string& dataset) {
+  const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  const hid_t d = H5Dopen2(f, dataset.c_str(), H5P_DEFAULT);
+  const hid_t type = H5Dget_type(d);
+  const ElementType t{H5Tget_class(type), H5Tget_size(type), H5Tget_sign(type)};
+  H5Tclose(type);
+  H5Dclose(d);
+  H5Fclose(f);
+  return t;
+}
 
 std::string read_text(const fs::path& file) {
   std::ifstream in(file);
@@ -104,6 +138,37 @@ TEST_F(SnapshotWriter, StoresUnitsAsAttributes) {
   EXPECT_EQ(io::read_dataset(file, "kind").unit, "");
 }
 
+TEST_F(SnapshotWriter, StoresParticleIdsAsUnsigned32BitIntegersThatTheIndexLists) {
+  io::SnapshotWriter writer(dir_, "case");
+  const fs::path file = writer.write(particles_.snapshot(0.0, 0));
+
+  EXPECT_EQ(io::read_dataset(file, "id").values, (std::vector<double>{7.0, 3.0, 4000000000.0}));
+  const ElementType t = element_type(file, "id");
+  EXPECT_EQ(t.type_class, H5T_INTEGER);
+  EXPECT_EQ(t.size, 4u);
+  EXPECT_EQ(t.sign, H5T_SGN_NONE);
+  const std::string xdmf = read_text(writer.xdmf_path());
+  EXPECT_NE(xdmf.find(R"(<Attribute Name="id" AttributeType="Scalar" Center="Node">)"), std::string::npos) << xdmf;
+  EXPECT_NE(xdmf.find(R"(NumberType="UInt" Precision="4" Format="HDF">particles_000000.h5:/id<)"), std::string::npos)
+      << xdmf;
+}
+
+TEST_F(SnapshotWriter, StoresTheUnitOfTimeAndTheProgramVersion) {
+  io::SnapshotWriter writer(dir_, "case");
+  const fs::path file = writer.write(particles_.snapshot(0.1, 1234));
+
+  EXPECT_EQ(io::read_root_attribute_string(file, "time_unit"), "s");
+  EXPECT_EQ(io::read_root_attribute_string(file, "gravelsph_version"), GRAVELSPH_VERSION);
+}
+
+TEST_F(SnapshotWriter, VectorsSayTheyAreXyzRowsWithYZero) {
+  io::SnapshotWriter writer(dir_, "case");
+  const fs::path file = writer.write(particles_.snapshot(0.0, 0));
+
+  for (const char* name : {"position", "velocity"})
+    EXPECT_EQ(dataset_attribute(file, name, "components"), "x, y, z with y = 0: the flow is in the x-z plane");
+}
+
 TEST_F(SnapshotWriter, StoresCaseText) {
   const std::string case_text = "[case]\nname = \"dam break\"\n# rho0 = 1000 kg/m\u00b3\n";
   io::SnapshotWriter writer(dir_, case_text);
@@ -142,7 +207,7 @@ TEST_F(SnapshotWriter, XdmfListsEverySnapshotWithTime) {
 
 TEST_F(SnapshotWriter, EmptySetIsValid) {
   io::SnapshotWriter writer(dir_, "case");
-  const io::Snapshot empty{2.0, 7, {}, {}, {{"rho", "kg/m^3", {}}}, {{"velocity", "m/s", {}, {}}}, {{"kind", {}}}};
+  const io::Snapshot empty{2.0, 7, {}, {}, {{"rho", "kg/m^3", {}}}, {{"velocity", "m/s", {}, {}}}, {{"kind", {}}}, {}};
   const fs::path file = writer.write(empty);
 
   const io::H5Data position = io::read_dataset(file, "position");

@@ -335,7 +335,7 @@ CaseSetup set_up(const config::CaseFile& c) {
   if (c.applies("numerics.max_density_variation"))
     s.stability.max_density_variation = c.real("numerics.max_density_variation");
   for (const auto& p : c.points("output.probes")) s.output.probes.push_back(p);
-  s.output.case_text = c.text();
+  s.output.case_text = c.resolved_toml();
 
   if (const std::string& shift = c.string("shifting.type"); shift != "none")
     s.state->fixes.add(std::make_unique<ParticleShifting>(ShiftingSpec{

@@ -15,7 +15,6 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
-#include <sstream>
 
 #include "case/bed_setup.hpp"
 #include "case/case_schema.hpp"
@@ -121,14 +120,6 @@ struct RunArgs {
 
 fs::path checkpoint_of(const fs::path& run_folder) { return run_folder / "checkpoint.h5"; }
 
-std::string read_text(const fs::path& p) {
-  std::ifstream f(p);
-  if (!f) throw std::runtime_error("cannot read " + p.string());
-  std::ostringstream text;
-  text << f.rdbuf();
-  return text.str();
-}
-
 // The case of a run to continue: its resolved.toml, which holds every parameter (its case.toml may
 // include a file that cannot be found from the folder). Only what leaves the steps as they were may
 // be overridden: the end time and the checkpoint interval.
@@ -199,9 +190,7 @@ int run_writer(const RunArgs& a, const gs::config::CaseFile& c, gs::CaseSetup& s
     write_text(dir / "resolved.toml", c.resolved_toml());
   } else {
     dir = a.resume;
-    // The snapshots keep the case as given; resolved.toml takes a new end time, for a later resume.
-    s.output.case_text = read_text(dir / "case.toml");
-    for (const auto& o : a.case_args.overrides) s.output.case_text += "# resumed with --set " + o + "\n";
+    // resolved.toml takes a new end time, for a later resume (the snapshots from here on carry it too).
     if (!a.case_args.overrides.empty()) write_text(dir / "resolved.toml", c.resolved_toml());
   }
 

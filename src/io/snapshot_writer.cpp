@@ -14,6 +14,7 @@
 #include <system_error>
 
 #include "io/hdf5_read.hpp"
+#include "io/program_version.hpp"
 
 namespace gs::io {
 
@@ -37,7 +38,7 @@ void require_size(std::size_t size, std::size_t n, std::string_view what) {
 
 // Checks names are plain, unique and not reserved.
 void require_field_names(const Snapshot& s) {
-  std::set<std::string_view> seen{"position", "case"};
+  std::set<std::string_view> seen{"position", "id", "case"};
   const auto add = [&seen](const std::string& name) {
     if (!is_plain_name(name) || !seen.insert(name).second)
       throw std::invalid_argument(
@@ -59,11 +60,14 @@ std::size_t validated_size(const Snapshot& s) {
     require_size(f.z.size(), n, f.name + " z");
   }
   for (const auto& f : s.ints) require_size(f.values.size(), n, f.name);
+  if (!s.id.empty()) require_size(s.id.size(), n, "id");
   require_field_names(s);
   return n;
 }
 
 // ---------------------------------------------------------------- HDF5 output
+
+constexpr const char* vector_components = "x, y, z with y = 0: the flow is in the x-z plane";
 
 // (x, z) pairs as rows (x, 0, z).
 std::vector<double> as_xyz(std::span<const double> x, std::span<const double> z) {
@@ -93,8 +97,18 @@ class H5Output {
     write_dataset(name, unit, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, std::move(dims), values);
   }
 
+  // An N x 3 dataset of (x, 0, z) rows, saying so in its "components" attribute.
+  void write_vectors(const std::string& name, const std::string& unit, std::span<const double> x,
+                     std::span<const double> z) {
+    write_dataset(name, unit, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {x.size(), 3}, as_xyz(x, z).data(), vector_components);
+  }
+
   void write_ints(const std::string& name, std::span<const std::int32_t> values) {
     write_dataset(name, "", H5T_STD_I32LE, H5T_NATIVE_INT32, {values.size()}, values.data());
+  }
+
+  void write_ids(const std::string& name, std::span<const std::uint32_t> values) {
+    write_dataset(name, "", H5T_STD_U32LE, H5T_NATIVE_UINT32, {values.size()}, values.data());
   }
 
   void write_root_attribute(const std::string& name, double value) {
@@ -140,9 +154,10 @@ class H5Output {
     write_attribute(object, name, type.get(), type.get(), text.c_str());
   }
 
-  // Creates dataset name with a "unit" attribute; data may be null when it has no elements.
+  // Creates dataset name with a "unit" attribute and, when given, a "components" one; data may be
+  // null when it has no elements.
   void write_dataset(const std::string& name, const std::string& unit, hid_t file_type, hid_t mem_type,
-                     std::vector<hsize_t> dims, const void* data) {
+                     std::vector<hsize_t> dims, const void* data, std::string_view components = {}) {
     const std::string what = fmt::format("dataset '{}'", name);
     const h5::Id space = dataspace(dims);
     const h5::Id dataset =
@@ -151,6 +166,7 @@ class H5Output {
     if (H5Sget_simple_extent_npoints(space.get()) > 0)
       h5::check(H5Dwrite(dataset.get(), mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), file_, "writing " + what);
     write_string_attribute(dataset.get(), "unit", unit);
+    if (!components.empty()) write_string_attribute(dataset.get(), "components", std::string(components));
   }
 
   path file_;
@@ -162,12 +178,16 @@ void write_h5(const path& file, const Snapshot& s, std::size_t n, const std::str
   h5::silence_errors();
   H5Output out(file);
   out.write_text("case", case_text);
-  out.write_doubles("position", "m", {n, 3}, as_xyz(s.x, s.z).data());
+  out.write_vectors("position", "m", s.x, s.z);
   for (const auto& f : s.scalars) out.write_doubles(f.name, f.unit, {n}, f.values.data());
-  for (const auto& f : s.vectors) out.write_doubles(f.name, f.unit, {n, 3}, as_xyz(f.x, f.z).data());
+  for (const auto& f : s.vectors) out.write_vectors(f.name, f.unit, f.x, f.z);
   for (const auto& f : s.ints) out.write_ints(f.name, f.values);
+  if (!s.id.empty()) out.write_ids("id", s.id);
   out.write_root_attribute("time", s.time);
+  out.write_root_attribute("time_unit", std::string("s"));
   out.write_root_attribute("step", s.step);
+  out.write_root_attribute("gravelsph_version", std::string(program_version()));
+  if (!program_commit().empty()) out.write_root_attribute("gravelsph_commit", std::string(program_commit()));
   if (!kind_legend.empty()) out.write_root_attribute("kind_legend", kind_legend);
   out.close();
 }
@@ -214,6 +234,7 @@ std::string render_grid(const std::string& name, const Snapshot& s, std::size_t 
   for (const auto& f : s.scalars) grid += attribute(f.name, "Scalar", data_item(scalar_dims, "Float", 8, ref(f.name)));
   for (const auto& f : s.vectors) grid += attribute(f.name, "Vector", data_item(vector_dims, "Float", 8, ref(f.name)));
   for (const auto& f : s.ints) grid += attribute(f.name, "Scalar", data_item(scalar_dims, "Int", 4, ref(f.name)));
+  if (!s.id.empty()) grid += attribute("id", "Scalar", data_item(scalar_dims, "UInt", 4, ref("id")));
   return grid + "      </Grid>\n";
 }
 

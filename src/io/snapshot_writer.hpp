@@ -13,7 +13,7 @@
 namespace gs::io {
 
 // Field names become HDF5 dataset names and XDMF attribute names: they must be
-// non-empty, use only [A-Za-z0-9_.-] and differ from "position" and "case".
+// non-empty, use only [A-Za-z0-9_.-] and differ from "position", "id" and "case".
 struct ScalarField {
   std::string name;
   std::string unit;
@@ -39,18 +39,22 @@ struct Snapshot {
   std::vector<ScalarField> scalars;
   std::vector<VectorField> vectors;
   std::vector<IntField> ints;
+  // Persistent particle ids (ParticleSet::id), written as dataset "id" when given.
+  std::span<const std::uint32_t> id;
 };
 
 class SnapshotWriter {
  public:
-  // dir must exist; basename may use only [A-Za-z0-9_.-]. case_text is stored in
-  // every snapshot file as dataset "/case" so each file is self-describing.
+  // dir must exist; basename may use only [A-Za-z0-9_.-]. case_text (the resolved case) is
+  // stored in every snapshot file as dataset "/case" so each file is self-describing.
   SnapshotWriter(std::filesystem::path dir, std::string case_text, std::string basename = "particles");
 
   // Writes dir/<basename>_NNNNNN.h5 (NNNNNN = count() before the call), closes it,
   // then atomically replaces dir/<basename>.xdmf (temporary file + rename).
-  // Datasets: /case, /position (N x 3, "m"), one per field, each with a "unit"
-  // attribute; root attributes "time", "step" and, if set, "kind_legend".
+  // Datasets: /case, /position (N x 3, "m"), one per field and /id (uint32) if given, each with a
+  // "unit" attribute, the N x 3 ones also with "components" (y = 0: the flow is in the x-z plane);
+  // root attributes "time", "time_unit" ("s"), "step", "gravelsph_version", "gravelsph_commit" (when
+  // the build knows it) and, if set, "kind_legend".
   // Throws std::invalid_argument for inconsistent input (sizes, names, time) and
   // std::runtime_error naming the path when a file operation fails.
   std::filesystem::path write(const Snapshot& s);

@@ -84,6 +84,7 @@ void RunOutputs::snapshot(const SimState& state, PressureScheme& scheme) {
   scheme.snapshot_fields(state, snap.scalars);
   snap.vectors = {{"velocity", "m/s", ps.u, ps.w}};
   snap.ints = {{"kind", kind_}};
+  snap.id = ps.id;
   snapshots_->write(snap);
 }
 

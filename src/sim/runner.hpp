@@ -24,7 +24,7 @@ struct OutputPlan {
   // on an interrupt; 0: none.
   double checkpoint_interval = 0.0;
   std::vector<std::array<double, 2>> probes;
-  std::string case_text;
+  std::string case_text;  // the resolved case (every parameter), stored in every snapshot
 };
 
 // Something measured at every diagnostics time (e.g. the dam-break front).
