@@ -20,36 +20,33 @@ RUN_DIR/profiles.csv and draws RUN_DIR/column_comparison.png.
 import argparse
 import pathlib
 import sys
-import tomllib
 
-import h5py
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
-from plot_run import read_csv  # noqa: E402
-from plot_snapshot import snapshots  # noqa: E402
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent.parent / "python"))
+import gravelsph  # noqa: E402
 
 
 def channel_profiles(run, t0=None, bin_height=None):
     """Time-averaged layer profiles of a uniform-channel run (see the module's docstring)."""
-    case = tomllib.loads((run / "resolved.toml").read_text())
+    loaded = gravelsph.load_run(run)
+    case = loaded.case
     bin_height = bin_height or case["numerics"]["particle_spacing"]
-    snaps = snapshots(run)
-    t_end = snaps[-1][0]
+    snaps = loaded.snapshots
+    t_end = snaps[-1].time
     t0 = t0 if t0 is not None else 0.75 * t_end
-    used = [p for t, p in snaps if t >= t0]
+    used = [s for s in snaps if s.time >= t0]
     if not used:
         raise SystemExit(f"{run}: no snapshot at or after t = {t0} s (the last is at {t_end} s)")
     samples, volumes = [], []
-    for path in used:
-        with h5py.File(path, "r") as f:
-            pos, vel, kind = f["position"][:], f["velocity"][:], f["kind"][:]
-            vol = f["mass"][:] / (f["density"][:] * f["porosity"][:])
-            stress = f["modelled_shear_stress"][:] if "modelled_shear_stress" in f else np.zeros(len(kind))
+    for f in used:
+        pos, vel, kind = f["position"], f["velocity"], f["kind"]
+        vol = f["mass"] / (f["density"] * f["porosity"])
+        stress = f["modelled_shear_stress"] if "modelled_shear_stress" in f else np.zeros(len(kind))
         m = kind == 0
         samples.append((pos[m, 2], vel[m, 0], vel[m, 2], stress[m]))
         volumes.append(np.sum(vol[m & (pos[:, 2] > case["bed"]["trough"])]))
@@ -83,13 +80,13 @@ def channel_profiles(run, t0=None, bin_height=None):
         "snapshots": len(used),
         "bin": bin_height,
         "t0": t0,
-        "has_modelled": "modelled_shear_stress" in h5py.File(used[0], "r"),
+        "has_modelled": "modelled_shear_stress" in used[0],
     }
 
 
 def compare(p, col):
     """The velocity RMS against the column model and the free-flow total-stress deviation."""
-    zc, uc = col["z [m]"], col["u [m/s]"]
+    zc, uc = col["z [m]"].to_numpy(), col["u [m/s]"].to_numpy()
     inside = p["z"] <= zc[-1]
     surface = uc[-1]
     u_col = np.interp(p["z"], zc, uc)
@@ -119,7 +116,7 @@ def main():
     ap.add_argument("--bin", type=float, default=None, help="layer height (m; default: the run's l0)")
     a = ap.parse_args()
     p = channel_profiles(a.run, a.t0, a.bin)
-    col = read_csv(a.column)
+    col = gravelsph.read_csv(a.column)
     c = compare(p, col)
     print(f"{p['snapshots']} snapshots from t = {p['t0']:.2f} s; water surface at {p['z_ws']:.4f} m")
     print(f"RMS of (u_SPH - u_column) over the depth: {100 * c['rms_u']:.2f} % of the surface velocity "

@@ -22,8 +22,9 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent.parent / "python"))
+import gravelsph  # noqa: E402
 from compare_column import channel_profiles, compare  # noqa: E402
-from plot_run import read_csv  # noqa: E402
 
 MODELS = ("mixing_length", "smagorinsky")
 
@@ -42,8 +43,11 @@ def main():
     procs = {}
     for model in MODELS:
         run = a.out / model
-        summary = (run / "summary.toml").read_text() if (run / "summary.toml").exists() else ""
-        if "interrupted = false" in summary and "error" not in summary:
+        try:
+            summary = gravelsph.load_run(run).summary or {}
+        except gravelsph.NotARunError:
+            summary = {}
+        if summary.get("interrupted") is False and not summary.get("failed"):
             print(f"{run}: finished earlier, reused")
             continue
         cmd = [a.gravelsph, "run", str(a.case), *sets, "--set", f'turbulence.model="{model}"', "--out", str(run),
@@ -56,7 +60,7 @@ def main():
     column = a.out / "column.csv"
     subprocess.run([a.gravelsph, "column", str(a.case), *sets, "--out", str(column)], check=True,
                    stdout=subprocess.DEVNULL)
-    col = read_csv(column)
+    col = gravelsph.read_csv(column)
     fig, ax = plt.subplots(1, 2, figsize=(11, 5), sharey=True)
     ax[0].plot(col["u [m/s]"], col["z [m]"], "k-", label="column model (mixing length)")
     ax[1].plot(col["stress [Pa]"], col["z [m]"], "k-", label="column model (mixing length)")

@@ -22,7 +22,6 @@ import argparse
 import pathlib
 import subprocess
 import sys
-import tomllib
 
 import matplotlib
 
@@ -31,20 +30,23 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 HERE = pathlib.Path(__file__).resolve().parent
-ROOT = HERE.parent
-sys.path.insert(0, str(HERE))
-from plot_run import read_csv  # noqa: E402
+ROOT = HERE.parent  # the source tree, or P/share/gravelsph of an installed program
+sys.path.insert(0, str(ROOT / "python"))
+import gravelsph  # noqa: E402
 
-GRAVELSPH = ROOT / "build" / "gravelsph"
+# The program of the source tree's build, or the installed P/bin/gravelsph.
+GRAVELSPH = next((p for p in (ROOT / "build" / "gravelsph", ROOT.parent.parent / "bin" / "gravelsph") if p.is_file()),
+                 ROOT / "build" / "gravelsph")
 
 
 def run_once(case, l0, folder, threads, overrides):
     """Runs the case at spacing l0 into folder unless a finished run is there already."""
-    summary = folder / "summary.toml"
-    if summary.exists():
-        s = tomllib.loads(summary.read_text())
-        if not s.get("failed") and not s.get("interrupted"):
-            return
+    try:
+        s = gravelsph.load_run(folder).summary
+    except gravelsph.NotARunError:
+        s = None
+    if s is not None and not s.get("failed") and not s.get("interrupted"):
+        return
     cmd = [str(GRAVELSPH), "run", str(case), "--out", str(folder), "--overwrite",
            "--set", f"numerics.particle_spacing={l0}"]
     if threads:
@@ -74,9 +76,9 @@ def mean_relative_error(z, model, z_ref, ref, lo, hi):
 
 
 def errors(folder):
-    summary = tomllib.loads((folder / "analysis" / "summary.toml").read_text())
-    zone = summary["zone"]
-    p = read_csv(folder / "analysis" / "profiles.csv")
+    run = gravelsph.load_run(folder)
+    zone = run.analysis["zone"]
+    p = run.series["analysis/profiles"]
     z = p["z [m]"]
     # The reference as the analysis sampled it on the grid (column model or measured profile).
     er_u = mean_relative_error(z, p["u [m/s]"], z, p["u_reference [m/s]"], zone["z_t"], zone["z_ws"])

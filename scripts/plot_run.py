@@ -20,24 +20,17 @@ import numpy as np  # noqa: E402
 HERE = pathlib.Path(__file__).resolve().parent
 REFERENCE = HERE.parent / "data" / "reference"
 sys.path.insert(0, str(HERE))
+sys.path.insert(0, str(HERE.parent / "python"))
+import gravelsph  # noqa: E402
 import plot_snapshot  # noqa: E402
 
 
-def read_csv(path):
-    """Columns of a CSV by header name: '#' lines are comments, blank cells are NaN."""
-    lines = [l for l in path.read_text().splitlines() if l and not l.startswith("#")]
-    names = lines[0].split(",")
-    rows = [[float(v) if v else np.nan for v in l.split(",")] for l in lines[1:]]
-    data = np.array(rows, dtype=float).reshape(-1, len(names))
-    return {n: data[:, k] for k, n in enumerate(names)}
-
-
 def read_reference(name):
-    return read_csv(REFERENCE / name)
+    return gravelsph.read_csv(REFERENCE / name)
 
 
 def plot_diagnostics(run):
-    d = read_csv(run / "diagnostics.csv")
+    d = run.series["diagnostics"]
     t = d["time [s]"]
     fig, ax = plt.subplots(3, 1, figsize=(8, 8), sharex=True)
     ek, ep = d["kinetic_energy [J/m]"], d["potential_energy [J/m]"]
@@ -52,26 +45,26 @@ def plot_diagnostics(run):
     ax[2].plot(t, d["mean_neighbours"])
     ax[2].set_ylabel("mean neighbours")
     ax[2].set_xlabel("t [s]")
-    fig.savefig(run / "diagnostics.png", dpi=120, bbox_inches="tight")
+    fig.savefig(run.path / "diagnostics.png", dpi=120, bbox_inches="tight")
     plt.close(fig)
 
 
 def plot_probes(run):
-    d = read_csv(run / "probes.csv")
+    d = run.series["probes"]
     fig, ax = plt.subplots(figsize=(8, 4))
-    t = d.pop("time [s]")
-    for name, p in d.items():
-        ax.plot(t, p, label=name)
+    t = d["time [s]"]
+    for name in d.columns.drop("time [s]"):
+        ax.plot(t, d[name], label=name)
     ax.set_xlabel("t [s]")
     ax.set_ylabel("pressure [Pa]")
     ax.legend()
-    fig.savefig(run / "probes.png", dpi=120, bbox_inches="tight")
+    fig.savefig(run.path / "probes.png", dpi=120, bbox_inches="tight")
     plt.close(fig)
 
 
 def plot_dam_break(run, a, g):
-    d = read_csv(run / "front.csv")
-    t = d["time [s]"]
+    d = run.series["front"]
+    t = d["time [s]"].to_numpy()
     front = read_reference("martin_moyce_1952_table2_front_n2eq2_a2p25in.csv")
     height = read_reference("martin_moyce_1952_table6_column_height_n2eq2_a2p25in.csv")
     fig, ax = plt.subplots(1, 2, figsize=(11, 4))
@@ -87,34 +80,24 @@ def plot_dam_break(run, a, g):
     ax[1].set_ylabel("H = column height / 2a")
     ax[1].set_xlim(0, t[-1] * np.sqrt(g / a))
     ax[1].legend()
-    fig.suptitle(run.name)
-    fig.savefig(run / "dam_break.png", dpi=120, bbox_inches="tight")
+    fig.suptitle(run.path.name)
+    fig.savefig(run.path / "dam_break.png", dpi=120, bbox_inches="tight")
     plt.close(fig)
-
-
-def case_value(run, key, default):
-    """A value from the run's resolved.toml (section.key = value lines)."""
-    section, name = key.split(".")
-    current = None
-    for line in (run / "resolved.toml").read_text().splitlines():
-        line = line.split("#")[0].strip()
-        if line.startswith("["):
-            current = line.strip("[]")
-        elif "=" in line and current == section and line.split("=")[0].strip() == name:
-            return float(line.split("=")[1])
-    return default
 
 
 def main():
     if len(sys.argv) != 2:
         sys.exit(__doc__)
-    run = pathlib.Path(sys.argv[1])
+    try:
+        run = gravelsph.load_run(sys.argv[1])
+    except gravelsph.NotARunError as e:
+        sys.exit(f"plot_run.py: {e}")
     plot_diagnostics(run)
-    if (run / "probes.csv").exists():
+    if "probes" in run.series:
         plot_probes(run)
-    if (run / "front.csv").exists():
-        plot_dam_break(run, case_value(run, "geometry.column_width", 0.05715), case_value(run, "fluid.gravity", 9.81))
-    sys.argv = [sys.argv[0], str(run), "--out", str(run / "snapshot.png")]
+    if "front" in run.series:
+        plot_dam_break(run, float(run.case["geometry"]["column_width"]), float(run.case["fluid"]["gravity"]))
+    sys.argv = [sys.argv[0], str(run.path), "--out", str(run.path / "snapshot.png")]
     plot_snapshot.main()
 
 

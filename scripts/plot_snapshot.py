@@ -6,28 +6,15 @@ usage: plot_snapshot.py RUN_DIR [--index K | --time T] [--field pressure] [--out
 import argparse
 import pathlib
 import sys
-import xml.etree.ElementTree as ET
 
-import h5py
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-
-def snapshots(run):
-    """(time, h5 path) of every snapshot listed in the run's XDMF index."""
-    root = ET.parse(run / "particles.xdmf").getroot()
-    out = []
-    for grid in root.iter("Grid"):
-        t = grid.find("Time")
-        geo = grid.find("Geometry")
-        if t is None or geo is None:
-            continue
-        item = geo.find("DataItem").text.strip()
-        out.append((float(t.get("Value")), run / item.split(":")[0]))
-    return out
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent.parent / "python"))
+import gravelsph  # noqa: E402
 
 
 def main():
@@ -38,19 +25,17 @@ def main():
     ap.add_argument("--field", default="pressure")
     ap.add_argument("--out", type=pathlib.Path)
     a = ap.parse_args()
-    snaps = snapshots(a.run)
+    try:
+        snaps = gravelsph.load_run(a.run).snapshots
+    except (gravelsph.NotARunError, gravelsph.MissingFileError) as e:
+        sys.exit(f"plot_snapshot.py: {e}")
     if not snaps:
         sys.exit(f"{a.run}: no snapshots")
-    if a.time is not None:
-        t, path = min(snaps, key=lambda s: abs(s[0] - a.time))
-    else:
-        t, path = snaps[a.index]
-    with h5py.File(path, "r") as f:
-        pos = f["position"][:]
-        kind = f["kind"][:]
-        data = f[a.field][:]
-        unit = f[a.field].attrs.get("unit", b"")
-        unit = unit.decode() if isinstance(unit, bytes) else unit
+    snap = snaps.nearest(a.time) if a.time is not None else snaps[a.index]
+    t = snap.time
+    if a.field not in snap:
+        sys.exit(f"plot_snapshot.py: {snap.path} has no field {a.field!r}; it has {', '.join(snap.fields)}")
+    pos, kind, data, unit = snap["position"], snap["kind"], snap[a.field], snap.units[a.field]
     if data.ndim == 2:
         data = np.linalg.norm(data, axis=1)
     fluid = kind == 0

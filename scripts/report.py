@@ -1,8 +1,9 @@
 #!/usr/bin/python3
 """The report of an open-channel run: RUN_DIR/report/report.md with its figures as PNG files beside it.
 
-Reads the run's resolved.toml, summary.toml, snapshots and open_channel.csv and what `gravelsph analyse` wrote
-(analysis/summary.toml, profiles.csv, series.csv). The report opens with a verdict on the run against the criteria
+Reads, through the gravelsph package (python/gravelsph, `load_run`), the run's resolved.toml, summary.toml,
+snapshots and open_channel.csv and what `gravelsph analyse` wrote (analysis/summary.toml, profiles.csv,
+series.csv). The report opens with a verdict on the run against the criteria
 of Kazemi et al. (2020), Section 5.1, sets its fits beside the paper's Tables 3-5, gives the run's cost and draws
 the run's versions of the paper's Figs. 5-9, 12/13, 18 and 23-24 and of its mass bookkeeping. A figure whose
 inputs are missing is left out with a note; a missing resolved.toml, summary.toml or analysis/summary.toml stops
@@ -13,18 +14,15 @@ usage: report.py RUN_DIR
 import math
 import pathlib
 import sys
-import tomllib
 
-import h5py
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
-from plot_run import read_csv  # noqa: E402
-from plot_snapshot import snapshots  # noqa: E402
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent.parent / "python"))
+import gravelsph  # noqa: E402
 
 KAPPA = 0.41  # von Karman constant of Eq. (9)
 STEADY_LIMIT = 0.02  # Section 5.1: changes in depth and depth-averaged velocity
@@ -64,9 +62,8 @@ class Run:
     def __init__(self, path):
         self.path = path
         self.out = path / "report"
-        self.case = read_toml(path / "resolved.toml")
-        self.cost = read_toml(path / "summary.toml")
-        self.analysis = read_toml(path / "analysis" / "summary.toml")
+        self.data = gravelsph.load_run(path)
+        self.case, self.cost, self.analysis = self.data.case, self.data.summary, self.data.analysis
         bed, flow = self.case["bed"], self.case["flow"]
         self.case_levels = {"z_t": bed["trough"], "z_c": bed["crest"], "z_a": 0.5 * (bed["trough"] + bed["crest"]),
                             "z_b": bed["trough"] - bed["porous_thickness"], "z_ws": flow["water_surface"]}
@@ -98,7 +95,9 @@ class Run:
         return path
 
     def csv(self, name):
-        return read_csv(self.file(name))
+        """A table of the run (a DataFrame); raises Missing if there is none."""
+        self.file(name)
+        return self.data.series[name.removesuffix(".csv")]
 
     def unit_discharge(self):
         """q = Q / W, the measured discharge per unit width [m^2/s]."""
@@ -107,11 +106,6 @@ class Run:
     def stations(self, which):
         """(label, x) of the stations of [zone] that the analysis gives."""
         return [(label, self.get(f"zone.{key}")) for label, key in which if self.get(f"zone.{key}") is not None]
-
-
-def read_toml(path):
-    with open(path, "rb") as f:
-        return tomllib.load(f)
 
 
 def fmt(value, spec=".3g", scale=1.0):
@@ -284,12 +278,10 @@ def save(fig, run, png):
     return png
 
 
-def load(path):
+def load(snapshot):
     """A snapshot's particle positions, kinds and fields u, pressure, porosity, with its time."""
-    with h5py.File(path, "r") as f:
-        pos, vel = f["position"][:], f["velocity"][:]
-        return {"x": pos[:, 0], "z": pos[:, 2], "u": vel[:, 0], "pressure": f["pressure"][:],
-                "porosity": f["porosity"][:], "kind": f["kind"][:], "time": float(f.attrs["time"])}
+    return {"x": snapshot.x, "z": snapshot.z, "u": snapshot["velocity"][:, 0], "pressure": snapshot["pressure"],
+            "porosity": snapshot["porosity"], "kind": snapshot["kind"], "time": float(snapshot.attributes["time"])}
 
 
 def select(snap, field, keep):
@@ -297,10 +289,10 @@ def select(snap, field, keep):
     return {"x": snap["x"][keep], "z": snap["z"][keep], "value": snap[field][keep], "time": snap["time"]}
 
 
-def snapshot_paths(run):
+def snapshot_list(run):
     if not (run.path / "particles.xdmf").is_file():
         raise Missing("particles.xdmf is missing")
-    snaps = snapshots(run.path)
+    snaps = run.data.snapshots
     if not snaps:
         raise Missing("particles.xdmf lists no snapshot")
     return snaps
@@ -365,7 +357,7 @@ def particle_spacing(run):
 
 def flume_snapshots(run):
     """Figs. 5 and 6: u and p over the whole flume at up to four times."""
-    chosen = [load(path) for _, path in spread(snapshot_paths(run), SNAPSHOT_PANELS)]
+    chosen = [load(snapshot) for snapshot in spread(snapshot_list(run), SNAPSHOT_PANELS)]
     times = ", ".join(f"{s['time']:.2f}" for s in chosen)
     entries = []
     for field, label, cmap, paper, png in (("u", "u [m/s]", "viridis", "Fig. 5", "fig05_velocity.png"),
@@ -383,7 +375,7 @@ def flume_snapshots(run):
 
 def porosity_snapshot(run):
     """Fig. 7: porosity of the particles at the last snapshot, the measuring zone marked."""
-    snap = load(snapshot_paths(run)[-1][1])
+    snap = load(snapshot_list(run)[-1])
     frame = select(snap, "porosity", np.isin(snap["kind"], (0, 2)))
     fig, axes = particle_figure([frame], "porosity φ [-]", "cividis", particle_spacing(run),
                                 run.stations(ZONE_STATIONS), limits=(np.nanmin(frame["value"]), 1.0))
@@ -397,7 +389,7 @@ def porosity_snapshot(run):
 def zone_snapshot(run):
     """Fig. 9: the fluid particles in the measuring zone at the last snapshot, coloured by u and by p."""
     x_l, x_r = run.need("zone.x_l", "zone.x_r")
-    snap = load(snapshot_paths(run)[-1][1])
+    snap = load(snapshot_list(run)[-1])
     keep = (snap["kind"] == 0) & (snap["x"] >= x_l) & (snap["x"] <= x_r)
     entries = []
     for part, field, label, cmap in (("a", "u", "u [m/s]", "viridis"), ("b", "pressure", "p [Pa]", "plasma")):

@@ -14,15 +14,14 @@ import csv
 import math
 import pathlib
 import sys
-import tomllib
 
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
-from plot_run import read_csv  # noqa: E402
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent.parent / "python"))
+import gravelsph  # noqa: E402
 
 TEXT_COLUMNS = ("variant", "status", "case", "geometry", "scheme")
 # Columns shown as percentages, and the digits of the others.
@@ -66,21 +65,30 @@ def markdown_table(rows):
     return lines
 
 
+def variant_run(study, variant):
+    """The run folder of a variant; None if it has none (a variant that failed before it started)."""
+    try:
+        return gravelsph.load_run(study / variant)
+    except gravelsph.NotARunError:
+        return None
+
+
 def series(study, variant, name):
-    path = study / variant / name
-    return read_csv(path) if path.exists() else None
+    """A table of a variant's run by name ("probes", "analysis/profiles"); None if it lacks it."""
+    run = variant_run(study, variant)
+    return run.series[name] if run is not None and name in run.series else None
 
 
 def plot_profiles(study, rows, ax):
     drawn = 0
     for r in rows:
-        p = series(study, r["variant"], "analysis/profiles.csv")
+        p = series(study, r["variant"], "analysis/profiles")
         if p is None or "u [m/s]" not in p:
             continue
         ax.plot(p["u [m/s]"], p["z [m]"], label=r["variant"])
         drawn += 1
     if drawn:
-        ref = series(study, rows[0]["variant"], "analysis/profiles.csv")
+        ref = series(study, rows[0]["variant"], "analysis/profiles")
         if ref is not None and "u_reference [m/s]" in ref:
             ax.plot(ref["u_reference [m/s]"], ref["z [m]"], "k--", label="reference")
         ax.set_xlabel("time-averaged u at $X_m$ [m/s]")
@@ -93,7 +101,7 @@ def plot_profiles(study, rows, ax):
 def plot_probe(study, rows, ax):
     drawn, label = 0, None
     for r in rows:
-        p = series(study, r["variant"], "probes.csv")
+        p = series(study, r["variant"], "probes")
         if p is None:
             continue
         names = [n for n in p if n != "time [s]"]
@@ -114,12 +122,11 @@ def plot_energy(study, rows, ax):
     energy."""
     drawn, relative = 0, False
     for r in rows:
-        d = series(study, r["variant"], "diagnostics.csv")
+        d = series(study, r["variant"], "diagnostics")
         if d is None or "total_energy [J/m]" not in d:
             continue
         t = d["time [s]"]
-        analysis = study / r["variant"] / "analysis" / "summary.toml"
-        wave = wave_energy(analysis) if r["geometry"] == "standing_wave" else None
+        wave = wave_energy(variant_run(study, r["variant"])) if r["geometry"] == "standing_wave" else None
         if wave:
             relative = True
             line, = ax.plot(t, (d["total_energy [J/m]"] - d["total_energy [J/m]"][0]) / wave,
@@ -137,12 +144,11 @@ def plot_energy(study, rows, ax):
     return drawn, caption
 
 
-def wave_energy(analysis):
-    """The linear wave energy rho g A^2 L / 4 of a standing-wave analysis; None without one."""
-    if not analysis.exists():
+def wave_energy(run):
+    """The linear wave energy rho g A^2 L / 4 of a standing-wave run's analysis; None without one."""
+    if run.analysis is None:
         return None
-    with analysis.open("rb") as f:
-        return tomllib.load(f).get("theory", {}).get("wave_energy")
+    return run.analysis.get("theory", {}).get("wave_energy")
 
 
 def main():

@@ -60,3 +60,10 @@ add_test(NAME Study.RunsVariantsAndWritesTheTable
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/study_runs_variants.sh $<TARGET_FILE:gravelsph> ${CMAKE_SOURCE_DIR})
 set_tests_properties(Study.RunsVariantsAndWritesTheTable PROPERTIES LABELS unit TIMEOUT 300
                      ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=passive")
+
+# gravelsph.load_run (python/gravelsph) on a coarse dam break and a standing wave that the program runs.
+add_test(NAME LoadRun.ReadsTheSeriesSnapshotsAndSummariesOfARun
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/load_run_reads_a_run.py $<TARGET_FILE:gravelsph>
+                 ${CMAKE_SOURCE_DIR})
+set_tests_properties(LoadRun.ReadsTheSeriesSnapshotsAndSummariesOfARun PROPERTIES LABELS unit TIMEOUT 300
+                     ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=passive")
