@@ -67,3 +67,10 @@ add_test(NAME LoadRun.ReadsTheSeriesSnapshotsAndSummariesOfARun
                  ${CMAKE_SOURCE_DIR})
 set_tests_properties(LoadRun.ReadsTheSeriesSnapshotsAndSummariesOfARun PROPERTIES LABELS unit TIMEOUT 300
                      ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=passive")
+
+# `cmake --install` into a temporary prefix; the installed program checks, runs and reports a coarse
+# open channel from another folder, with the installed scripts and package.
+add_test(NAME Install.InstalledProgramRunsAndReportsFromAnotherFolder
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/installed_program_reports.sh ${CMAKE_BINARY_DIR})
+set_tests_properties(Install.InstalledProgramRunsAndReportsFromAnotherFolder PROPERTIES LABELS unit TIMEOUT 300
+                     ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=passive")

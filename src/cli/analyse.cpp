@@ -8,6 +8,7 @@
 #include "analysis/standing_wave_analysis.hpp"
 #include "case/case_schema.hpp"
 #include "cli/commands.hpp"
+#include "cli/script_path.hpp"
 #include "config/case_file.hpp"
 
 namespace gs::cli {
@@ -30,12 +31,12 @@ int analyse(const AnalyseOptions& o) {
   return 0;
 }
 
-// The report's figures and Markdown come from scripts/report.py (matplotlib).
+// The report's figures and Markdown come from the script report.py (matplotlib).
 int report(const AnalyseOptions& o) {
   const OpenChannelAnalysis a = analyse_open_channel(o.run, {o.window_start, o.window_end, o.reference});
   write_open_channel_analysis(o.run, a);
   fmt::print(stderr, "{}\n", describe(a));
-  const fs::path script = fs::path(GRAVELSPH_SOURCE_DIR) / "scripts" / "report.py";
+  const fs::path script = script_path("report.py");
   const std::string command = fmt::format("/usr/bin/python3 '{}' '{}'", script.string(), o.run);
   if (std::system(command.c_str()) != 0) throw std::runtime_error(fmt::format("the report script failed: {}", command));
   std::cout << (fs::path(o.run) / "report" / "report.md").string() << std::endl;

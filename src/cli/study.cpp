@@ -16,6 +16,7 @@
 
 #include "case/case_schema.hpp"
 #include "cli/commands.hpp"
+#include "cli/script_path.hpp"
 #include "config/case_file.hpp"
 #include "study/launcher.hpp"
 #include "study/run_status.hpp"
@@ -206,7 +207,7 @@ int study(const StudyOptions& o) {
   std::vector<study::TableRow> rows;
   for (const auto& v : s.variants) rows.push_back(study::table_row(v.name, state[v.name].status, dir / v.name));
   study::write_table(dir / "table.csv", rows);
-  const fs::path script = fs::path(GRAVELSPH_SOURCE_DIR) / "scripts" / "study_report.py";
+  const fs::path script = script_path("study_report.py");
   const std::string command =
       fmt::format("/usr/bin/python3 '{}' '{}' --title '{}'", script.string(), dir.string(), s.name);
   if (std::system(command.c_str()) != 0) throw std::runtime_error(fmt::format("the report script failed: {}", command));
