@@ -26,7 +26,7 @@ a, b = h5py.File(sys.argv[1], "r"), h5py.File(sys.argv[2], "r")
 def same(x, y):
     if isinstance(x, h5py.Dataset):
         return isinstance(y, h5py.Dataset) and np.array_equal(x[()], y[()], equal_nan=x.dtype.kind == "f")
-    return all(k in y and same(x[k], y[k]) for k in x)
+    return all(k in y and same(x[k], y[k]) for k in x if k != "case")  # the case text is not particle data
 sys.exit(0 if same(a, b) else 1)' "$f" "$b/$name/$(basename "$f")" 2>/dev/null; then
         echo "differs: $name/$(basename "$f")"
         status=1
