@@ -82,6 +82,8 @@ endif()
 target_compile_definitions(gravelsph_core PUBLIC GRAVELSPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
                                                  GRAVELSPH_VERSION="${PROJECT_VERSION}")
 
+include(cmake/commit.cmake)  # the commit the program names in its outputs (src/io/program_version.cpp)
+
 file(GLOB GRAVELSPH_WCSPH_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/wcsph/*.cpp)
 add_library(gravelsph_wcsph STATIC ${GRAVELSPH_WCSPH_SOURCES})
 target_link_libraries(gravelsph_wcsph PUBLIC gravelsph_core)
@@ -125,3 +127,4 @@ if(GRAVELSPH_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+include(cmake/install.cmake)

@@ -50,10 +50,9 @@ void ProjectionScheme::forces(SimState& state, StepContext& ctx, int stage) {
     with_kernel(state.discretisation.kernel, state.discretisation.h,
                 [&](const auto& kernel) { correction_.compute(state.neighbours, ps, state.domain, kernel); });
   if (state.turbulence) ctx.stress.begin_sweep(n);  // the stress of this sweep comes from the previous step's gradient
-  with_switch(state.turbulence.has_value(), [&](auto stress) {
-    with_switch(gradient_.on, [&](auto corrected) {
-      sweep_pairs<ForceRates<decltype(stress)::value, decltype(corrected)::value>>(state, ctx);
-    });
+  with_variant<Turbulence::Laminar, Turbulence::SubParticleStress>(state.turbulence.has_value(), [&](auto t) {
+    with_variant<KernelGradient::Plain, KernelGradient::Corrected>(
+        gradient_.on, [&](auto g) { sweep_pairs<ForceRates<decltype(t)::value, decltype(g)::value>>(state, ctx); });
   });
   if (state.turbulence) ctx.stress.finish_sweep(ps, *state.turbulence);
 }

@@ -1,6 +1,14 @@
 #!/usr/bin/env bash
-# Configures and builds gravelsph (Release) in build/.
+# Configures and builds gravelsph (Release).
+#   scripts/build.sh                both schemes, in build/
+#   scripts/build.sh --wcsph-only   the paper's weakly compressible scheme alone, without PETSc, MPI,
+#                                   SuiteSparse and Eigen (GRAVELSPH_WITH_ISPH=OFF), in build-wcsph/
 set -euo pipefail
 cd "$(dirname "$0")/.."
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release > build.log 2>&1 || { cat build.log; exit 1; }
-cmake --build build -j "$(nproc)" >> build.log 2>&1 || { tail -50 build.log; exit 1; }
+dir=build options=()
+if [ "${1:-}" = "--wcsph-only" ]; then
+  dir=build-wcsph
+  options=(-DGRAVELSPH_WITH_ISPH=OFF)
+fi
+cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=Release "${options[@]}" > "$dir.log" 2>&1 || { cat "$dir.log"; exit 1; }
+cmake --build "$dir" -j "$(nproc)" >> "$dir.log" 2>&1 || { tail -50 "$dir.log"; exit 1; }

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "built_schemes.hpp"
 #include "case/case_schema.hpp"
 #include "case/setup.hpp"
 
@@ -142,6 +143,7 @@ TEST(CaseSetup, StandingWaveAmplitudeAndTankHeightAreChecked) {
 // The particle pressure equation over a bed runs, but without optimised shifting set-up says that its
 // shear flow does not hold (docs/model-choices.md); with shifting, or with the mesh equation, no warning.
 TEST(CaseSetup, ParticlePressureEquationWithoutShiftingIsWarnedAbout) {
+  GRAVELSPH_SKIP_WITHOUT_ISPH();
   auto warned = [](const char* equation, const char* shifting) {
     const auto c =
         gs::config::CaseFile::load(std::string(GRAVELSPH_SOURCE_DIR) + "/cases/b1_q90_uniform.toml", gs::case_schema(),

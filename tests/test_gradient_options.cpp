@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "built_schemes.hpp"
 #include "observers/water_level.hpp"
 #include "case_runner.hpp"
 
@@ -77,6 +78,7 @@ TEST(GradientOptions, OffByDefaultAndWhenSetFalseTheRunIsUnchanged) {
 }
 
 TEST(GradientOptions, IsphKernelCorrectionIsOffByDefaultAndReachesTheRun) {
+  GRAVELSPH_SKIP_WITHOUT_ISPH();
   const std::vector<std::string> isph = with(short_run, {"numerics.scheme=\"isph\"", "numerics.end_time=0.1"});
   const gs::ParticleSet absent = final_particles(isph);
   EXPECT_TRUE(identical(absent, final_particles(with(isph, {"numerics.kernel_gradient_correction=false"}))));

@@ -84,7 +84,8 @@ std::vector<double> vertical_rates(const Built& s, double mu = 0.0) {
 bool is_identity(const gs::CorrectionMatrix& m) { return m.xx == 1.0 && m.xz == 0.0 && m.zz == 1.0; }
 
 using Symmetric = gs::wcsph::Rates<>;
-using Consistent = gs::wcsph::Rates<false, false, false, true>;
+using Consistent = gs::wcsph::Rates<gs::Turbulence::Laminar, gs::SkeletonForce::AsPrinted, gs::KernelGradient::Plain,
+                                    gs::PressureGradient::Consistent>;
 
 }  // namespace
 
@@ -344,8 +345,9 @@ TEST(KernelCorrection, CorrectedRatesAreTheSameForAnyThreadCount) {
     std::vector<gs::Stress> tau(n);
     for (std::size_t i = 0; i < n; ++i) tau[i] = {1e3 * s.ps.x[i], 1e4 * s.ps.z[i] * s.ps.z[i], -1e3 * s.ps.z[i]};
     std::vector<gs::VelocityGradient> grad(n, gs::VelocityGradient{0, 0, 0, 0});
-    gs::wcsph::Rates<true, false, true, true> group{s.ps, drho.data(),  ax.data(),  az.data(),
-                                                    0.05, 0.01 * h * h, tau.data(), grad.data()};
+    gs::wcsph::Rates<gs::Turbulence::SubParticleStress, gs::SkeletonForce::AsPrinted, gs::KernelGradient::Corrected,
+                     gs::PressureGradient::Consistent>
+        group{s.ps, drho.data(), ax.data(), az.data(), 0.05, 0.01 * h * h, tau.data(), grad.data()};
     group.correction = s.correction.view();
     gs::for_each_pair(s.nl, s.ps, gs::Domain{}, gs::CubicSpline(h), group);
     omp_set_num_threads(saved);

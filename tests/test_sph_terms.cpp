@@ -104,8 +104,8 @@ TEST(PairTerms, VerticalSkeletonForceConservesStreamwiseMomentumAndKeepsVertical
   }
   gs::NeighbourList nl(2 * h, 0.0);
   nl.build(ps, gs::Domain{});
-  const auto eq2 = sweep<gs::wcsph::Rates<false, false>>(nl, ps, gs::Domain{});
-  const auto vertical = sweep<gs::wcsph::Rates<false, true>>(nl, ps, gs::Domain{});
+  const auto eq2 = sweep<gs::wcsph::Rates<gs::Turbulence::Laminar, gs::SkeletonForce::AsPrinted>>(nl, ps, gs::Domain{});
+  const auto vertical = sweep<gs::wcsph::Rates<gs::Turbulence::Laminar, gs::SkeletonForce::Vertical>>(nl, ps, gs::Domain{});
   double fx_eq2 = 0.0, fx_v = 0.0, scale = 0.0;
   for (std::size_t i = 0; i < ps.size(); ++i) {
     fx_eq2 += ps.m[i] * eq2.ax[i];

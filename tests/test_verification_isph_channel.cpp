@@ -33,10 +33,10 @@ ChannelRun run_channel(const char* label, const std::vector<std::string>& overri
   gs::ChannelAverager averager(z_b, z_ws + 0.05, l0, c.real("fluid.density"), trough,
                                c.real("geometry.channel_length"));
   std::vector<gs::io::ScalarField> fields;
-  gs::testing::run_case("b1_q90_uniform.toml", overrides, [&](const gs::SimState& s, gs::PressureScheme& scheme) {
+  gs::testing::run_case("b1_q90_uniform.toml", overrides, [&](const gs::SimState& s, gs::StepDriver& driver) {
     if (s.time < average_from) return;
     fields.clear();
-    scheme.snapshot_fields(s, fields);
+    driver.snapshot_fields(s, fields);
     std::span<const double> modelled;
     for (const auto& f : fields)
       if (f.name == "modelled_shear_stress") modelled = f.values;

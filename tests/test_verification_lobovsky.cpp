@@ -6,6 +6,7 @@
 
 #include <cmath>
 
+#include "built_schemes.hpp"
 #include "observers/diagnostics.hpp"
 #include "observers/point_average.hpp"
 #include "case_runner.hpp"
@@ -166,12 +167,17 @@ const Comparison& wcsph() {
 }  // namespace
 
 // Measured at l0 = 10 mm: 0.27 against 1.29 (a fifth).
-TEST(VerificationLobovsky, IncompressiblePressureIsFarLessNoisy) { EXPECT_LT(isph().noise, 0.5 * wcsph().noise); }
+TEST(VerificationLobovsky, IncompressiblePressureIsFarLessNoisy) {
+  GRAVELSPH_SKIP_WITHOUT_ISPH();
+  EXPECT_LT(isph().noise, 0.5 * wcsph().noise);
+}
 
 // The surge reaches the sensor within 0.1 of the experiment in t sqrt(g/H) (about 17 ms).
-TEST(VerificationLobovsky, ImpactArrivesWithTheExperiments) {
+TEST(VerificationLobovsky, WcsphImpactArrivesWithTheExperiments) { EXPECT_LT(std::abs(wcsph().arrival), 0.1); }
+
+TEST(VerificationLobovsky, IsphImpactArrivesWithTheExperiments) {
+  GRAVELSPH_SKIP_WITHOUT_ISPH();
   EXPECT_LT(std::abs(isph().arrival), 0.1);
-  EXPECT_LT(std::abs(wcsph().arrival), 0.1);
 }
 
 // The plateau after the impact, where the incompressible pressure stays 0.2 to 0.3 rho g H above the
@@ -179,6 +185,7 @@ TEST(VerificationLobovsky, ImpactArrivesWithTheExperiments) {
 // on the wall balances the momentum flux through x = 1.35 m less the momentum accumulating between.
 // Measured at l0 = 10 mm: ISPH within a few per cent, WCSPH's noisy wall pressure far off at times.
 TEST(VerificationLobovsky, WallForceBalancesTheMomentumArriving) {
+  GRAVELSPH_SKIP_WITHOUT_ISPH();
   EXPECT_LT(std::abs(isph().balance.mean), 0.10);
   EXPECT_LT(isph().balance.rms, wcsph().balance.rms);
 }

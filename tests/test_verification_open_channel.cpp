@@ -11,6 +11,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "built_schemes.hpp"
 #include "analysis/open_channel_analysis.hpp"
 #include "case_runner.hpp"
 
@@ -108,6 +109,7 @@ TEST(VerificationOpenChannel, AnalysisWritesItsFiles) {
 namespace {
 
 TEST(VerificationOpenChannel, IsphReachesASteadyUniformState) {
+  GRAVELSPH_SKIP_WITHOUT_ISPH();
   const auto& a = isph_channel().analysis;
   std::printf("steady from t = %.3g s; last changes: depth %.3g %%, velocity %.3g %%; uniformity %.3g %%\n",
               a.steady_from, 100 * a.depth_change, 100 * a.velocity_change, 100 * a.uniformity);
@@ -116,6 +118,7 @@ TEST(VerificationOpenChannel, IsphReachesASteadyUniformState) {
 }
 
 TEST(VerificationOpenChannel, IsphDischargeAndMassBalance) {
+  GRAVELSPH_SKIP_WITHOUT_ISPH();
   const auto& r = isph_channel();
   std::printf("q at X_m = %.5f m^2/s (%+.2f %%); depth %.4f m, H_ow %.4f m; largest |balance| / mass %.3g\n",
               r.analysis.discharge_x_m, 100 * r.analysis.discharge_error, r.analysis.depth, r.analysis.wall_height,
@@ -128,6 +131,7 @@ TEST(VerificationOpenChannel, IsphDischargeAndMassBalance) {
 // the bed. In the model's frame the bed is level, so the surface's slope must be small against the bed slope S0
 // itself: within S0 of level (the surface falls less over the zone than the bed does).
 TEST(VerificationOpenChannel, IsphAutomaticWallMakesTheSurfaceParallelToTheBed) {
+  GRAVELSPH_SKIP_WITHOUT_ISPH();
   const auto& a = isph_channel().analysis;
   std::printf("surface falls %.2f mm over the zone: slope %.3g, bed slope %.3g; H_ow %.4f m\n", 1e3 * a.surface_fall,
               a.surface_slope, a.bed_slope, a.wall_height);
@@ -136,6 +140,7 @@ TEST(VerificationOpenChannel, IsphAutomaticWallMakesTheSurfaceParallelToTheBed) 
 }
 
 TEST(VerificationOpenChannel, IsphPressureNoiseIsAtMostAFifthOfWcsphs) {
+  GRAVELSPH_SKIP_WITHOUT_ISPH();
   const auto& i = isph_channel().analysis;
   const auto& w = channel().analysis;
   std::printf(

@@ -9,6 +9,7 @@
 
 #include <cmath>
 
+#include "built_schemes.hpp"
 #include "case_runner.hpp"
 
 namespace {
@@ -82,10 +83,12 @@ TEST(VerificationPorousBox, FlowStaysParallel) { EXPECT_LT(result().w_max, 0.01 
 TEST(VerificationPorousBox, StartUpFollowsTheDragOde) { EXPECT_LT(result().worst_transient, 0.02); }
 
 TEST(VerificationPorousBox, ParticlePressureEquationReachesErgunWithinOnePercent) {
+  GRAVELSPH_SKIP_WITHOUT_ISPH();
   EXPECT_NEAR(particle_ppe().u_mid / particle_ppe().u_ergun, 1.0, 0.01);
   EXPECT_LT(particle_ppe().w_max, 0.01 * particle_ppe().u_ergun);
 }
 
 TEST(VerificationPorousBox, ParticlePressureEquationStartUpFollowsTheDragOde) {
+  GRAVELSPH_SKIP_WITHOUT_ISPH();
   EXPECT_LT(particle_ppe().worst_transient, 0.02);
 }

@@ -44,7 +44,7 @@ std::vector<gs::Stress> stress_field(const gs::ParticleSet& ps) {
   return t;
 }
 
-template <bool WithStress = false>
+template <gs::Turbulence T = gs::Turbulence::Laminar>
 Rates sweep(gs::ParticleSet& ps, const gs::Domain& d) {
   gs::NeighbourList nl(2 * h, 0.1);
   nl.build(ps, d);
@@ -52,7 +52,7 @@ Rates sweep(gs::ParticleSet& ps, const gs::Domain& d) {
   Rates r{std::vector<double>(n), std::vector<double>(n), std::vector<double>(n),
           std::vector<gs::VelocityGradient>(n, gs::VelocityGradient{0, 0, 0, 0})};
   const auto tau = stress_field(ps);
-  gs::wcsph::Rates<WithStress> group{ps, r.drho.data(), r.ax.data(), r.az.data(), mu, eta2, tau.data(), r.grad.data()};
+  gs::wcsph::Rates<T> group{ps, r.drho.data(), r.ax.data(), r.az.data(), mu, eta2, tau.data(), r.grad.data()};
   gs::for_each_pair(nl, ps, d, gs::CubicSpline(h), group);
   return r;
 }
@@ -118,7 +118,7 @@ TEST(WcsphRates, HalfListSweepEqualsDirectSumsWithPorosity) {
 
 TEST(WcsphRates, StressSlotEqualsDirectSums) {
   auto ps = disordered(30, 12, 6);
-  const Rates s = sweep<true>(ps, gs::Domain{});
+  const Rates s = sweep<gs::Turbulence::SubParticleStress>(ps, gs::Domain{});
   const Rates ref = direct(ps, gs::Domain{}, true);
   const Rates without = direct(ps, gs::Domain{}, false);
   EXPECT_LT(max_relative_difference(s.ax, ref.ax), 1e-12);
@@ -144,7 +144,7 @@ TEST(WcsphRates, VelocityGradientOfALinearFieldOnALattice) {
       ps.u.back() = 3.0 * ps.z.back() + 0.5 * ps.x.back();
       ps.w.back() = -0.5 * ps.z.back();
     }
-  const Rates r = sweep<true>(ps, gs::Domain{});
+  const Rates r = sweep<gs::Turbulence::SubParticleStress>(ps, gs::Domain{});
   for (std::size_t i = 0; i < ps.size(); ++i) {
     if (ps.x[i] < 4 * l0 || ps.x[i] > 15 * l0 || ps.z[i] < 4 * l0 || ps.z[i] > 15 * l0) continue;
     EXPECT_NEAR(r.grad[i].dudz, 3.0, 0.01 * 3.0);

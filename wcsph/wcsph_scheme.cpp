@@ -95,13 +95,16 @@ void WcsphScheme::forces(SimState& state, StepContext& ctx, int stage) {
                 [&](const auto& kernel) { correction_.compute(state.neighbours, ps, state.domain, kernel); });
   // The stress of this sweep comes from the gradient of the previous one (half a step earlier).
   if (state.turbulence) ctx.stress.begin_sweep(ps.size());
-  with_switch(state.turbulence.has_value(), [&](auto stress) {
-    with_switch(params_.kernel_gradient_correction, [&](auto corrected) {
-      constexpr bool s = decltype(stress)::value, c = decltype(corrected)::value;
+  with_variant<Turbulence::Laminar, Turbulence::SubParticleStress>(state.turbulence.has_value(), [&](auto t) {
+    with_variant<KernelGradient::Plain, KernelGradient::Corrected>(params_.kernel_gradient_correction, [&](auto g) {
+      constexpr Turbulence T = decltype(t)::value;
+      constexpr KernelGradient G = decltype(g)::value;
       if (params_.corrected_pressure_gradient)
-        sweep_pairs<Rates<s, false, c, true>>(state, ctx);
+        sweep_pairs<Rates<T, SkeletonForce::AsPrinted, G, PressureGradient::Consistent>>(state, ctx);
       else
-        with_switch(vertical, [&](auto v) { sweep_pairs<Rates<s, decltype(v)::value, c, false>>(state, ctx); });
+        with_variant<SkeletonForce::AsPrinted, SkeletonForce::Vertical>(vertical, [&](auto s) {
+          sweep_pairs<Rates<T, decltype(s)::value, G, PressureGradient::Symmetric>>(state, ctx);
+        });
     });
   });
   if (state.turbulence) ctx.stress.finish_sweep(ps, *state.turbulence);

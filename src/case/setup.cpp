@@ -254,7 +254,7 @@ CaseSetup set_up(const config::CaseFile& c) {
   if (c.applies("numerics.max_density_variation"))
     s.stability.max_density_variation = c.real("numerics.max_density_variation");
   for (const auto& p : c.points("output.probes")) s.output.probes.push_back(p);
-  s.output.case_text = c.text();
+  s.output.case_text = c.resolved_toml();
 
   std::optional<OpenChannelSpec> open_spec;
   if (open) open_spec = open_channel_spec(c, *bed);

@@ -3,6 +3,7 @@
 // Each returns the share of particle a and of particle b of one pair, so that a pair is evaluated once.
 #include "equations/pair_loop.hpp"
 #include "equations/tensors.hpp"
+#include "equations/term_variants.hpp"
 
 namespace gs {
 
@@ -61,13 +62,13 @@ inline ScalarShare density_diffusion_term(const Side& A, const Side& B, double r
 // (m_b / phi_b = m_b phi_a / (phi_a phi_b).)
 // The weight splits as 1/phi_b = (1/phi_a + 1/phi_b)/2 + (1/phi_b - 1/phi_a)/2. The first half conserves
 // the pair's momentum; the second pushes a and b the same way and is the pressure force the solid
-// skeleton exerts where the porosity changes (P grad phi in the continuum). With VerticalSkeletonForce
+// skeleton exerts where the porosity changes (P grad phi in the continuum). With SkeletonForce::Vertical
 // that second half keeps only its vertical component, which is exact for a horizontally layered bed
 // (docs/model-choices.md, "Pressure force of the skeleton"); the vertical forces are those of Eq. (2).
-template <bool VerticalSkeletonForce = false>
+template <SkeletonForce Skeleton = SkeletonForce::AsPrinted>
 inline VectorShare pressure_term(const Side& A, const Side& B, const Pair& pr, const PairFactors& f) {
   const double s = (A.p + B.p) * f.inv_rho2 * pr.F * f.inv_phi2;
-  if constexpr (!VerticalSkeletonForce) {
+  if constexpr (Skeleton == SkeletonForce::AsPrinted) {
     const double sa = -B.m * A.phi * s, sb = A.m * B.phi * s;
     return {sa * pr.dx, sa * pr.dz, sb * pr.dx, sb * pr.dz};
   } else {

@@ -25,7 +25,7 @@ struct OutputPlan {
   // on an interrupt; 0: none.
   double checkpoint_interval = 0.0;
   std::vector<std::array<double, 2>> probes;
-  std::string case_text;
+  std::string case_text;  // the resolved case (every parameter), stored in every snapshot
 };
 
 // Something measured at every diagnostics time (e.g. the dam-break front).
@@ -59,6 +59,7 @@ class Runner {
   RunSummary run(double end_time, bool progress_on_terminal);
   // Where the wall time of the steps went (of the whole run when resumed).
   [[nodiscard]] const PhaseTimes& times() const { return driver_.times(); }
+  [[nodiscard]] StepDriver& driver() { return driver_; }
 
  private:
   SimState& state_;
