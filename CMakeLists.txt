@@ -79,6 +79,36 @@ file(GLOB GRAVELSPH_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/cli/*.
 add_executable(gravelsph ${GRAVELSPH_CLI_SOURCES})
 target_link_libraries(gravelsph PRIVATE gravelsph_lib CLI11::CLI11)
 
+# The commit of `gravelsph --version`: `git describe` when the build is configured, and again whenever
+# the checkout's HEAD moves; "unknown" outside a git checkout. Only src/cli/version.cpp sees it, so that
+# a new commit recompiles that file alone.
+set(GRAVELSPH_GIT_COMMIT "unknown")
+find_package(Git QUIET)
+if(GIT_FOUND)
+  execute_process(COMMAND ${GIT_EXECUTABLE} describe --always --dirty WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+                  OUTPUT_VARIABLE git_describe RESULT_VARIABLE git_status OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+  if(git_status EQUAL 0 AND git_describe)
+    set(GRAVELSPH_GIT_COMMIT "${git_describe}")
+    execute_process(COMMAND ${GIT_EXECUTABLE} rev-parse --git-path HEAD --symbolic-full-name HEAD
+                    WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} OUTPUT_VARIABLE git_head OUTPUT_STRIP_TRAILING_WHITESPACE
+                    ERROR_QUIET)
+    string(REPLACE "\n" ";" git_head "${git_head}")
+    list(GET git_head 0 git_head_file)
+    set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${git_head_file})
+    list(LENGTH git_head git_head_parts)
+    if(git_head_parts GREATER 1)
+      list(GET git_head 1 git_branch)
+      execute_process(COMMAND ${GIT_EXECUTABLE} rev-parse --git-path ${git_branch} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+                      OUTPUT_VARIABLE git_branch_file OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+      if(EXISTS "${git_branch_file}")
+        set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${git_branch_file})
+      endif()
+    endif()
+  endif()
+endif()
+set_source_files_properties(${CMAKE_SOURCE_DIR}/src/cli/version.cpp PROPERTIES
+                            COMPILE_DEFINITIONS "GRAVELSPH_GIT_COMMIT=\"${GRAVELSPH_GIT_COMMIT}\"")
+
 add_subdirectory(bench)
 if(GRAVELSPH_TESTS)
   enable_testing()

@@ -1,5 +1,9 @@
 #include "case/case_schema.hpp"
 
+#include <fmt/format.h>
+
+#include "config/case_file.hpp"
+
 namespace gs {
 
 namespace {
@@ -471,6 +475,15 @@ std::string parameter_reference() {
          "and `gravelsph run` with the file, line and column and what is allowed. Any parameter can be overridden "
          "on the command line with `--set section.key=value` (the value in TOML syntax). A run folder keeps the "
          "case as given (`case.toml`) and every parameter with its final value (`resolved.toml`).\n\n" +
+         fmt::format(
+             "## include\n\n"
+             "A case file may begin with `include = \"FILE\"`: FILE is read first, and the including file's values "
+             "replace those it sets (the paper's cases include their bed from `cases/beds/` so). FILE is relative to "
+             "the file that includes it (an absolute path is taken as it is) and must be a regular file of at most "
+             "{} bytes; it may include another file in turn, up to {} deep, but never itself. An include that is "
+             "not found names the path it was looked for as. The run folder's `case.toml` shows every included "
+             "file, commented out, after the case.\n\n",
+             config::max_case_file_bytes, config::max_include_depth) +
          case_schema().markdown();
 }
 

@@ -12,6 +12,7 @@
 #include "boundaries/imaginary_wall.hpp"
 #include "boundaries/porous_inflow.hpp"
 #include "case/bed_setup.hpp"
+#include "case/validation.hpp"
 #include "column/column_model.hpp"
 #include "geometry/layouts.hpp"
 #include "geometry/open_channel.hpp"
@@ -358,6 +359,7 @@ CaseSetup set_up(const config::CaseFile& c) {
                              return std::vector<double>{f.front, f.column_height};
                            },
                            {}});
+  validate_set_up(c, s);
   return s;
 }
 

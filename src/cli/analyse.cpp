@@ -9,12 +9,14 @@
 #include "case/case_schema.hpp"
 #include "cli/commands.hpp"
 #include "config/case_file.hpp"
+#include "io/manifest.hpp"
 
 namespace gs::cli {
 
 namespace fs = std::filesystem;
 
 int analyse(const AnalyseOptions& o) {
+  io::note_written_folder(fs::path(o.run) / "analysis");
   if (config::CaseFile::load(fs::path(o.run) / "resolved.toml", case_schema()).string("geometry.type") ==
       "standing_wave") {
     const StandingWaveAnalysis a = analyse_standing_wave(o.run);
@@ -32,6 +34,8 @@ int analyse(const AnalyseOptions& o) {
 
 // The report's figures and Markdown come from scripts/report.py (matplotlib).
 int report(const AnalyseOptions& o) {
+  io::note_written_folder(fs::path(o.run) / "analysis");
+  io::note_written_folder(fs::path(o.run) / "report");
   const OpenChannelAnalysis a = analyse_open_channel(o.run, {o.window_start, o.window_end, o.reference});
   write_open_channel_analysis(o.run, a);
   fmt::print(stderr, "{}\n", describe(a));

@@ -1,9 +1,44 @@
 #pragma once
-// The post-processing subcommands of the command-line program (each in its own file).
+// The subcommands of the command-line program (each in its own file) and what they share. Each returns
+// its exit status or throws (cli/exit_codes.hpp).
 #include <string>
 #include <vector>
 
 namespace gs::cli {
+
+// "gravelsph VERSION (commit COMMIT)": the commit that `git describe` gave when the build was
+// configured, "unknown" outside a git checkout.
+std::string version_text();
+
+// The most OpenMP threads a run may ask for: 4 per hardware thread of this machine. More would only
+// slow a run down, and far more cannot be started (the OpenMP runtime fails to create them).
+int max_threads();
+// Why n threads cannot be used (empty when they can), for --threads and OMP_NUM_THREADS.
+std::string threads_problem(long long n);
+
+struct CaseArgs {
+  std::string file;
+  std::vector<std::string> overrides;
+};
+
+// `gravelsph check CASE`: loads and sets up the case as `run` does, and runs nothing.
+int check(const CaseArgs& a);
+
+// What `run` is asked to do: a case into a new folder, or the continuation of a run folder.
+struct RunArgs {
+  CaseArgs case_args;
+  std::string out;
+  int threads = 0;
+  bool overwrite = false;
+  std::string resume;  // run folder; empty: a new run
+};
+
+// `gravelsph run`: sets up the case, takes (and locks) its run folder and runs it, or continues the run
+// of a folder from its newest good checkpoint.
+int run(const RunArgs& a);
+
+// `gravelsph column CASE`: the 1D column model of a uniform channel, written as a CSV profile.
+int column(const CaseArgs& a, double discharge, const std::string& out, int cells);
 
 struct AnalyseOptions {
   std::string run;             // run folder

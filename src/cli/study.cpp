@@ -16,6 +16,7 @@
 
 #include "case/case_schema.hpp"
 #include "cli/commands.hpp"
+#include "cli/exit_codes.hpp"
 #include "config/case_file.hpp"
 #include "study/launcher.hpp"
 #include "study/run_status.hpp"
@@ -122,6 +123,8 @@ int study(const StudyOptions& o) {
   fs::create_directories(dir / "logs");
   const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   const int threads = o.threads > 0 ? o.threads : s.threads;
+  if (const std::string problem = threads_problem(threads); !problem.empty())
+    throw std::invalid_argument(fmt::format("{}: study.threads: {}", o.file, problem));
   const int jobs = o.jobs > 0 ? o.jobs : std::max(1, cores / threads);
 
   const auto selected = [&](const study::Variant& v) {
@@ -166,7 +169,14 @@ int study(const StudyOptions& o) {
       [&](const study::JobEnd& e) {
         auto& st = state[e.name];
         st.status = study::to_string(study::run_status(dir / e.name));
-        if (e.exit_code == 130 || st.status == "resumable" || st.status == "restart") {
+        // A run stopped by the study's Ctrl-C exits 130 itself; one ended by another signal crashed.
+        const bool killed = e.signal != 0 && e.signal != SIGINT && e.signal != SIGTERM;
+        if (killed) {
+          st.status = "failed";
+          say(s.name, fmt::format("FAILED {} (killed by {}) after {:.1f} s: {} (log: {})", e.name,
+                                  study::signal_name(e.signal), e.seconds, last_line(dir / "logs" / (e.name + ".log")),
+                                  (dir / "logs" / (e.name + ".log")).string()));
+        } else if (e.exit_code == exit_interrupted || st.status == "resumable" || st.status == "restart") {
           st.status = "interrupted";
           say(s.name,
               fmt::format("{} interrupted after {:.1f} s: run the study again to continue it", e.name, e.seconds));
@@ -212,12 +222,12 @@ int study(const StudyOptions& o) {
   if (std::system(command.c_str()) != 0) throw std::runtime_error(fmt::format("the report script failed: {}", command));
   say(s.name, fmt::format("table {}, report {}", (dir / "table.csv").string(), (dir / "report.md").string()));
   std::cout << (dir / "report.md").string() << std::endl;
-  if (stop_requested) return 130;
+  if (stop_requested) return exit_interrupted;
   // The exit status is that of the variants selected (all without --only).
   bool all_done = true;
   for (std::size_t i = 0; i < rows.size(); ++i)
     if (selected(s.variants[i]) && rows[i].status != "finished") all_done = false;
-  return all_done ? 0 : 1;
+  return all_done ? exit_success : exit_run_error;
 }
 
 }  // namespace gs::cli

@@ -11,13 +11,11 @@
 #include <sstream>
 #include <tuple>
 
+#include "config/suggest.hpp"
+
 namespace gs::config {
 
 namespace {
-
-constexpr std::size_t kMaxSuggestionDistance = 3;
-
-// ---------------------------------------------------------------- small helpers
 
 std::string trim(std::string_view s) {
   const auto first = s.find_first_not_of(" \t\r\n");
@@ -30,34 +28,38 @@ bool contains(const std::vector<std::string>& list, std::string_view s) {
   return std::find(list.begin(), list.end(), s) != list.end();
 }
 
-// Levenshtein distance between a and b.
-std::size_t edit_distance(std::string_view a, std::string_view b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diagonal = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t substitution = diagonal + (a[i - 1] == b[j - 1] ? 0 : 1);
-      diagonal = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, substitution});
-    }
+// Reads a case file into text; returns why it cannot when it is not a regular file (a device such as
+// /dev/zero, a pipe, a folder) of at most max_case_file_bytes, or cannot be read.
+std::optional<std::string> read_case_text(const std::filesystem::path& path, std::string& text) {
+  namespace fs = std::filesystem;
+  std::error_code error;
+  const fs::file_status status = fs::status(path, error);
+  if (!fs::exists(status)) return "no such file";
+  switch (status.type()) {
+    case fs::file_type::regular:
+      break;
+    case fs::file_type::directory:
+      return "it is a folder, not a file";
+    case fs::file_type::fifo:
+      return "it is a pipe, not a regular file";
+    case fs::file_type::character:
+    case fs::file_type::block:
+      return "it is a device, not a regular file";
+    default:
+      return "it is not a regular file";
   }
-  return row[b.size()];
-}
-
-// Index of the candidate nearest to word, if within kMaxSuggestionDistance (first wins ties).
-std::optional<std::size_t> closest(std::string_view word, const std::vector<std::string>& candidates) {
-  std::optional<std::size_t> best;
-  std::size_t best_distance = kMaxSuggestionDistance + 1;
-  for (std::size_t i = 0; i < candidates.size(); ++i) {
-    const std::size_t d = edit_distance(word, candidates[i]);
-    if (d < best_distance) {
-      best = i;
-      best_distance = d;
-    }
-  }
-  return best;
+  const std::uintmax_t size = fs::file_size(path, error);
+  if (error) return error.message();
+  if (size > max_case_file_bytes)
+    return fmt::format("it has {} bytes, more than the {} a case file may have", size, max_case_file_bytes);
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return "it cannot be opened";
+  std::ostringstream all;
+  all << in.rdbuf();
+  text = all.str();
+  if (text.size() > max_case_file_bytes)  // grown since it was looked at
+    return fmt::format("it has more than the {} bytes a case file may have", max_case_file_bytes);
+  return std::nullopt;
 }
 
 std::string_view node_kind(const toml::node& node) {
@@ -334,18 +336,25 @@ void Loader::read_include(const toml::node& node) {
   }
   const std::filesystem::path path = std::filesystem::path(file_.source).parent_path() / path_text->get();
   const std::string name = path.lexically_normal().string();
-  if (std::find(including_.begin(), including_.end(), name) != including_.end() || including_.size() > 8) {
+  if (std::find(including_.begin(), including_.end(), name) != including_.end()) {
     diags.push_back(diagnostic_at(file_, node.source(), "include", fmt::format("{} includes itself", name)));
     return;
   }
-  std::ifstream in(path, std::ios::binary);
-  if (!in || std::filesystem::is_directory(path)) {
-    diags.push_back(diagnostic_at(file_, node.source(), "include", fmt::format("cannot read {}", name)));
+  if (including_.size() >= max_include_depth) {
+    diags.push_back(diagnostic_at(file_, node.source(), "include",
+                                  fmt::format("includes nest more than {} deep", max_include_depth)));
     return;
   }
-  std::ostringstream text;
-  text << in.rdbuf();
-  included_text.push_back({name, text.str()});
+  std::string text;
+  if (const auto why = read_case_text(path, text)) {
+    diags.push_back(diagnostic_at(
+        file_, node.source(), "include",
+        fmt::format("cannot read '{}', looked for as {}: {}; an include is relative to the file that includes it "
+                    "({})",
+                    path_text->get(), name, *why, file_.source)));
+    return;
+  }
+  included_text.push_back({name, std::move(text)});
   const Origin outer = file_;
   file_ = {name, true};
   including_.push_back(outer.source);
@@ -576,13 +585,10 @@ CaseError::CaseError(std::vector<Diagnostic> diags)
 
 CaseFile CaseFile::load(const std::filesystem::path& path, const Schema& schema,
                         const std::vector<std::string>& overrides) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in || std::filesystem::is_directory(path)) {
-    throw CaseError({Diagnostic{path.string(), 0, 0, "", "cannot read the case file"}});
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse(text.str(), path.string(), schema, overrides);
+  std::string text;
+  if (const auto why = read_case_text(path, text))
+    throw CaseError({Diagnostic{path.string(), 0, 0, "", "cannot read the case file: " + *why}});
+  return parse(text, path.string(), schema, overrides);
 }
 
 CaseFile CaseFile::parse(std::string_view text, std::string source_name, const Schema& schema,

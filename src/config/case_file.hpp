@@ -15,6 +15,11 @@
 
 namespace gs::config {
 
+// A case file, and every file it includes, must be a regular file of at most this many bytes.
+inline constexpr std::uintmax_t max_case_file_bytes = 1 << 20;
+// Files included by included files, and so on, at most this deep.
+inline constexpr std::size_t max_include_depth = 8;
+
 struct Diagnostic {
   std::string source;  // file name, or "--set KEY=VALUE" for an override
   int line = 0;        // 1-based; 0 = no position

@@ -4,9 +4,15 @@
 // '/', which becomes an HDF5 group (e.g. "state/particles/x"), and a section is a writer or reader
 // of the names under one prefix, so that each part names its own data without knowing where it sits.
 //
-// write_checkpoint() writes to a temporary file in the target's folder, flushes it to disk and only
-// then renames it over the target: a crash or a failure while writing leaves the previous checkpoint
-// as it was.
+// Every entry carries a CRC-32 of its values (attribute "crc32"), checked whenever it is read, and
+// the root counts the entries ("entries"), so that a damaged, truncated or cut-down file is refused
+// instead of resumed from.
+//
+// write_checkpoint() builds the file in memory, writes it to a temporary file in the target's folder,
+// flushes it to the disk, reads it back and checks every entry, and only then puts it in place of the
+// target, keeping the checkpoint it replaces as previous_checkpoint(target): a crash, a full disk or a
+// failure while writing leaves the checkpoints as they were, and a resume whose newest checkpoint
+// turns out damaged has the one before to fall back to.
 #include <cstdint>
 #include <filesystem>
 #include <functional>
@@ -36,10 +42,23 @@ class CheckpointWriter {
   std::string prefix_;
 };
 
-// Writes file through `fill`, atomically as described above. Throws std::runtime_error naming the
-// file when HDF5 or the file system fails, and passes on what fill throws; either way no temporary
-// file is left and the previous file is untouched.
+// Writes file through `fill`, as described above. Throws std::runtime_error naming the file and the
+// reason when HDF5 or the file system fails, and passes on what fill throws; either way no temporary
+// file is left and the checkpoints in place are untouched.
 void write_checkpoint(const std::filesystem::path& file, const std::function<void(CheckpointWriter&)>& fill);
+
+// Where write_checkpoint(file) keeps the checkpoint it replaced: "checkpoint.h5" keeps
+// "checkpoint.previous.h5".
+[[nodiscard]] std::filesystem::path previous_checkpoint(const std::filesystem::path& file);
+
+// Every checkpoint this process writes from now on carries text as its root entry "case" (the
+// resolved case of the run), which a resume compares with the case it is given.
+void record_case_in_checkpoints(std::string text);
+
+// Reads every entry of a checkpoint and checks it against its checksum and the root's count of
+// entries; throws std::runtime_error naming the file and what is wrong (the entry, or why HDF5
+// cannot open the file).
+void verify_checkpoint(const std::filesystem::path& file);
 
 class CheckpointReader {
  public:
@@ -47,11 +66,15 @@ class CheckpointReader {
   // it was written in another format.
   explicit CheckpointReader(const std::filesystem::path& file);
   [[nodiscard]] CheckpointReader section(std::string_view name) const;
-  // Each throws std::runtime_error naming the file and the entry when it is missing or of another shape.
+  // Each throws std::runtime_error naming the file and the entry when it is missing, of another
+  // shape or does not match its checksum.
   [[nodiscard]] double real(std::string_view name) const;
   [[nodiscard]] std::uint64_t count(std::string_view name) const;
   [[nodiscard]] std::vector<double> reals(std::string_view name) const;
   [[nodiscard]] std::vector<std::uint8_t> bytes(std::string_view name) const;
+  // The bytes of an entry as text (the root's "case").
+  [[nodiscard]] std::string text(std::string_view name) const;
+  [[nodiscard]] bool has(std::string_view name) const;
   [[nodiscard]] const std::filesystem::path& path() const;
 
  private:

@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <fstream>
+#include <iterator>
 #include <stdexcept>
 
 namespace gs::io {
@@ -16,16 +18,14 @@ std::string header_line(const std::vector<std::string>& header) {
 
 }  // namespace
 
-CsvWriter::CsvWriter(const std::filesystem::path& file, std::size_t columns, std::ios::openmode mode)
-    : path_(file), out_(file, mode), columns_(columns) {
-  if (!out_) throw std::runtime_error(fmt::format("cannot write {}", file.string()));
-}
+CsvWriter::CsvWriter(const std::filesystem::path& file, std::size_t columns, OutputFile::Mode mode)
+    : path_(file), out_(file, mode), columns_(columns) {}
 
 CsvWriter::CsvWriter(const std::filesystem::path& file, const std::vector<std::string>& header,
                      const std::string& comment)
-    : CsvWriter(file, header.size(), std::ios::out | std::ios::trunc) {
-  if (!comment.empty()) out_ << "# " << comment << '\n';
-  out_ << header_line(header) << '\n' << std::flush;
+    : CsvWriter(file, header.size(), OutputFile::Mode::Truncate) {
+  std::string head = comment.empty() ? "" : "# " + comment + '\n';
+  out_.write(head + header_line(header) + '\n');
 }
 
 CsvWriter CsvWriter::continued(const std::filesystem::path& file, const std::vector<std::string>& header,
@@ -54,16 +54,9 @@ CsvWriter CsvWriter::continued(const std::filesystem::path& file, const std::vec
     throw std::runtime_error(fmt::format("{}: {} rows, fewer than the {} of the checkpoint the run resumes from",
                                          file.string(), found, rows));
   in.close();
-  // Rewrite the kept part through a temporary file, so that a failure here loses nothing.
-  std::filesystem::path temporary = file;
-  temporary += ".tmp";
-  {
-    std::ofstream out(temporary, std::ios::trunc);
-    out << kept;
-    if (!out.flush()) throw std::runtime_error(fmt::format("cannot write {}", temporary.string()));
-  }
-  std::filesystem::rename(temporary, file);
-  return CsvWriter(file, header.size(), std::ios::out | std::ios::app);
+  // The kept part replaces the file whole, so that a failure here loses nothing.
+  replace_file(file, kept);
+  return CsvWriter(file, header.size(), OutputFile::Mode::Append);
 }
 
 void CsvWriter::row(std::initializer_list<double> values) { row(std::vector<double>(values)); }
@@ -71,8 +64,10 @@ void CsvWriter::row(std::initializer_list<double> values) { row(std::vector<doub
 void CsvWriter::row(const std::vector<double>& values) {
   if (values.size() != columns_)
     throw std::logic_error(fmt::format("{}: row of {} values for {} columns", path_.string(), values.size(), columns_));
-  for (std::size_t i = 0; i < values.size(); ++i) out_ << (i ? "," : "") << fmt::format("{:.10g}", values[i]);
-  out_ << '\n' << std::flush;
+  line_.clear();
+  for (std::size_t i = 0; i < values.size(); ++i) fmt::format_to(std::back_inserter(line_), "{}{:.10g}", i ? "," : "", values[i]);
+  line_ += '\n';
+  out_.write(line_);
 }
 
 }  // namespace gs::io

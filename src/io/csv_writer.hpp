@@ -1,11 +1,14 @@
 #pragma once
-// A CSV table (time series, profiles) written row by row and flushed each time, so a crash loses nothing.
+// A CSV table (time series, profiles) written row by row, each row handed to the system at once, so a
+// crash loses nothing. A row that cannot be written (a full disk) throws std::runtime_error naming the
+// file and the reason, and leaves the table ending with its last whole row.
 #include <cstddef>
 #include <filesystem>
-#include <fstream>
 #include <initializer_list>
 #include <string>
 #include <vector>
+
+#include "io/output_file.hpp"
 
 namespace gs::io {
 
@@ -23,10 +26,11 @@ class CsvWriter {
   [[nodiscard]] const std::filesystem::path& path() const { return path_; }
 
  private:
-  CsvWriter(const std::filesystem::path& file, std::size_t columns, std::ios::openmode mode);
+  CsvWriter(const std::filesystem::path& file, std::size_t columns, OutputFile::Mode mode);
   std::filesystem::path path_;
-  std::ofstream out_;
+  OutputFile out_;
   std::size_t columns_;
+  std::string line_;  // the row being written, reused
 };
 
 }  // namespace gs::io

@@ -50,6 +50,23 @@ Id own(hid_t id, Id::Closer closer, const std::filesystem::path& file, std::stri
   return Id(id, closer);
 }
 
+Id create_in_memory(const std::filesystem::path& file) {
+  const Id access = own(H5Pcreate(H5P_FILE_ACCESS), H5Pclose, file, "creating file access properties");
+  check(H5Pset_fapl_core(access.get(), std::size_t{1} << 20, 0), file, "choosing the in-memory driver");
+  // A name of its own, so that it never meets a file of the same name open for reading.
+  const std::string name = file.string() + " (in memory)";
+  return own(H5Fcreate(name.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, access.get()), H5Fclose, file, "creating the file");
+}
+
+std::vector<std::byte> image(hid_t file_id, const std::filesystem::path& file) {
+  check(H5Fflush(file_id, H5F_SCOPE_GLOBAL), file, "completing the file");
+  const ssize_t size = H5Fget_file_image(file_id, nullptr, 0);
+  if (size < 0) fail(file, "sizing the file's image");
+  std::vector<std::byte> bytes(static_cast<std::size_t>(size));
+  if (H5Fget_file_image(file_id, bytes.data(), bytes.size()) != size) fail(file, "taking the file's image");
+  return bytes;
+}
+
 }  // namespace h5
 
 namespace {

@@ -1,9 +1,10 @@
-// HDF5 helpers shared by the snapshot writer (RAII identifiers, error checks)
-// and a small reader for tests and post-processing tools.
+// HDF5 helpers shared by the snapshot and checkpoint writers (RAII identifiers, error checks, files
+// built in memory) and a small reader for tests and post-processing tools.
 #pragma once
 
 #include <hdf5.h>
 
+#include <cstddef>
 #include <filesystem>
 #include <string>
 #include <string_view>
@@ -44,6 +45,13 @@ herr_t check(herr_t status, const std::filesystem::path& file, std::string_view 
 
 // Wraps a freshly created identifier, calling fail() if it is invalid.
 Id own(hid_t id, Id::Closer closer, const std::filesystem::path& file, std::string_view what);
+
+// A new HDF5 file held in memory only (the core driver without a backing store), named file in
+// messages. Written out with image() and io::replace_file(), so that HDF5 itself never writes to the
+// disk: a full disk is one failed write with its reason, and no file is left open in the library.
+Id create_in_memory(const std::filesystem::path& file);
+// The bytes of an open file, as they would be on disk.
+std::vector<std::byte> image(hid_t file_id, const std::filesystem::path& file);
 
 }  // namespace h5
 

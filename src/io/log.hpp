@@ -1,8 +1,11 @@
 #pragma once
-// Log lines to standard error and, once a run folder exists, to its log.txt as well.
+// Log lines to standard error and, once a run folder exists, to its log.txt as well. A line that
+// cannot be written to the file (a full disk) throws std::runtime_error naming it and the reason.
 #include <filesystem>
-#include <fstream>
+#include <optional>
 #include <string_view>
+
+#include "io/output_file.hpp"
 
 namespace gs::io {
 
@@ -14,7 +17,7 @@ class Log {
   void silence() { quiet_ = true; }
 
  private:
-  std::ofstream file_;
+  std::optional<OutputFile> file_;
   bool quiet_ = false;
 };
 

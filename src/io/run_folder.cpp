@@ -1,10 +1,14 @@
 #include "io/run_folder.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <cctype>
+#include <optional>
 #include <stdexcept>
+
+#include "io/manifest.hpp"
 
 namespace gs::io {
 
@@ -12,40 +16,83 @@ namespace fs = std::filesystem;
 
 namespace {
 
-bool occupied(const fs::path& p) { return fs::exists(p) && !(fs::is_directory(p) && fs::is_empty(p)); }
+// Holds nothing, or nothing but the lock of a run that stopped before it wrote anything.
+bool vacant(const fs::path& p) {
+  if (!fs::exists(p)) return true;
+  if (!fs::is_directory(p)) return false;
+  return std::all_of(fs::directory_iterator(p), fs::directory_iterator(),
+                     [](const fs::directory_entry& e) { return e.path().filename() == lock_name; });
+}
 
-// Only a folder that a run wrote (it holds case.toml) may be replaced.
-bool holds_a_run(const fs::path& p) { return fs::is_directory(p) && fs::exists(p / "case.toml"); }
+// Throws unless everything dir holds is listed in its manifest.
+void require_only_run_files(const fs::path& dir) {
+  if (!fs::is_directory(dir))
+    throw std::invalid_argument(fmt::format("--overwrite refused: {} is not a folder", dir.string()));
+  if (!has_manifest(dir))
+    throw std::invalid_argument(fmt::format(
+        "--overwrite refused: {} holds no {}, so nothing in it is known to be a run's (a folder of your own, or "
+        "a run of an older gravelsph): empty it yourself or choose another --out",
+        dir.string(), manifest_name));
+  const std::vector<std::string> foreign = unlisted_entries(dir);
+  if (!foreign.empty())
+    throw std::invalid_argument(fmt::format(
+        "--overwrite refused: {} holds what its run did not write: {} (the run's files are listed in {}); move "
+        "them out or choose another --out",
+        dir.string(), fmt::join(foreign, ", "), (dir / manifest_name).string()));
+}
 
-void check_case_name(const std::string& name) {
-  const bool ok = !name.empty() && name != "." && name != ".." && std::all_of(name.begin(), name.end(), [](char c) {
-    return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.';
-  });
-  if (!ok)
-    throw std::invalid_argument(
-        fmt::format("case.name '{}' names the run folder: use letters, digits, '_', '-' and '.' only", name));
+std::string taken_message(const fs::path& dir) {
+  return fmt::format("run folder {} is not empty (an earlier run?); choose another --out or add --overwrite",
+                     dir.string());
+}
+
+// dir made the run's, locked, or nullopt when it is taken (numbered: try the next name) or in use.
+std::optional<RunFolder> take(const fs::path& dir, bool overwrite, bool numbered) {
+  if (!vacant(dir)) {
+    if (numbered && !overwrite) return std::nullopt;
+    if (!overwrite) throw std::invalid_argument(taken_message(dir));
+    require_only_run_files(dir);
+  }
+  fs::create_directories(dir);
+  std::optional<FolderLock> lock = FolderLock::try_lock(dir);
+  if (!lock) {
+    if (numbered && !overwrite) return std::nullopt;
+    throw std::invalid_argument(in_use_message(dir));
+  }
+  // Under the lock, again: another run may have written the folder since it was looked at.
+  if (!vacant(dir)) {
+    if (numbered && !overwrite) return std::nullopt;
+    if (!overwrite) throw std::invalid_argument(taken_message(dir));
+    require_only_run_files(dir);
+    remove_listed(dir, {lock_name});
+  }
+  start_manifest(dir, {lock_name});
+  return RunFolder{dir, std::move(*lock)};
 }
 
 }  // namespace
 
-fs::path choose_run_folder(const fs::path& requested, const std::string& case_name, bool overwrite) {
-  check_case_name(case_name);
-  fs::path dir = requested;
-  if (dir.empty()) {
-    dir = fs::path("runs") / case_name;
-    for (int k = 2; occupied(dir) && !overwrite; ++k) dir = fs::path("runs") / fmt::format("{}-{}", case_name, k);
+bool is_plain_name(std::string_view name) {
+  return !name.empty() && name != "." && name != ".." && std::all_of(name.begin(), name.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.';
+  });
+}
+
+RunFolder create_run_folder(const fs::path& requested, const std::string& case_name, bool overwrite) {
+  if (!is_plain_name(case_name))
+    throw std::invalid_argument(
+        fmt::format("case.name '{}' names the run folder: use letters, digits, '_', '-' and '.' only", case_name));
+  if (!requested.empty()) return *take(requested, overwrite, false);
+  for (int k = 1;; ++k) {
+    const fs::path dir = fs::path("runs") / (k == 1 ? case_name : fmt::format("{}-{}", case_name, k));
+    if (auto folder = take(dir, overwrite, true)) return std::move(*folder);
   }
-  if (occupied(dir)) {
-    if (!overwrite)
-      throw std::runtime_error(fmt::format(
-          "run folder {} already holds an earlier run; choose another --out or add --overwrite", dir.string()));
-    if (!holds_a_run(dir))
-      throw std::runtime_error(fmt::format(
-          "--overwrite refused: {} is not empty and does not hold a gravelsph run (no case.toml)", dir.string()));
-    fs::remove_all(dir);
-  }
-  fs::create_directories(dir);
-  return dir;
+}
+
+RunFolder lock_run_folder(const fs::path& dir) {
+  std::optional<FolderLock> lock = FolderLock::try_lock(dir);
+  if (!lock) throw std::invalid_argument(in_use_message(dir));
+  return RunFolder{dir, std::move(*lock)};
 }
 
 }  // namespace gs::io

@@ -14,6 +14,7 @@
 #include <system_error>
 
 #include "io/hdf5_read.hpp"
+#include "io/output_file.hpp"
 
 namespace gs::io {
 
@@ -75,13 +76,11 @@ std::vector<double> as_xyz(std::span<const double> x, std::span<const double> z)
   return xyz;
 }
 
-// One snapshot file being written; every failure throws naming the file.
+// One snapshot file being written, built in memory and written out whole by close(); every failure
+// throws naming the file.
 class H5Output {
  public:
-  explicit H5Output(path file)
-      : file_(std::move(file)),
-        id_(h5::own(H5Fcreate(file_.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose, file_,
-                    "creating the file")) {}
+  explicit H5Output(path file) : file_(std::move(file)), id_(h5::create_in_memory(file_)) {}
 
   void write_text(const std::string& name, const std::string& text) {
     const h5::Id type = string_type(text);
@@ -109,7 +108,11 @@ class H5Output {
     write_string_attribute(id_.get(), name, text);
   }
 
-  void close() { h5::check(id_.close(), file_, "closing the file"); }
+  void close() {
+    const std::vector<std::byte> bytes = h5::image(id_.get(), file_);
+    h5::check(id_.close(), file_, "closing the file");
+    replace_file(file_, bytes);
+  }
 
  private:
   // Fixed-length, NUL-terminated UTF-8 string type holding text.
@@ -263,7 +266,14 @@ path SnapshotWriter::write(const Snapshot& s) {
   const path file = dir_ / (name + ".h5");
   write_h5(file, s, n, case_text_, kind_legend_);
   grids_.push_back(render_grid(name, s, n));
-  write_xdmf();
+  try {
+    write_xdmf();
+  } catch (...) {
+    grids_.pop_back();
+    std::error_code ignored;
+    std::filesystem::remove(file, ignored);
+    throw;
+  }
   return file;
 }
 
@@ -297,22 +307,13 @@ std::size_t SnapshotWriter::count() const { return grids_.size(); }
 path SnapshotWriter::xdmf_path() const { return dir_ / (basename_ + ".xdmf"); }
 
 void SnapshotWriter::write_xdmf() const {
-  const path target = xdmf_path();
-  path temporary = target;
-  temporary += ".tmp";
-  std::ofstream out(temporary, std::ios::trunc);
-  out << "<?xml version=\"1.0\" ?>\n"
-      << "<Xdmf Version=\"2.0\">\n"
-      << "  <Domain>\n"
-      << "    <Grid Name=\"" << basename_ << "\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
-  for (const auto& grid : grids_) out << grid;
-  out << "    </Grid>\n  </Domain>\n</Xdmf>\n";
-  out.close();
-  if (!out) throw std::runtime_error(fmt::format("{}: writing the XDMF index failed", temporary.string()));
-  std::error_code error;
-  std::filesystem::rename(temporary, target, error);
-  if (error)
-    throw std::runtime_error(fmt::format("{}: replacing the XDMF index failed: {}", target.string(), error.message()));
+  std::string text = fmt::format(
+      "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"2.0\">\n  <Domain>\n"
+      "    <Grid Name=\"{}\" GridType=\"Collection\" CollectionType=\"Temporal\">\n",
+      basename_);
+  for (const auto& grid : grids_) text += grid;
+  text += "    </Grid>\n  </Domain>\n</Xdmf>\n";
+  replace_file(xdmf_path(), text);
 }
 
 std::vector<std::pair<double, path>> list_snapshots(const path& xdmf_or_dir) {

@@ -47,12 +47,13 @@ class SnapshotWriter {
   // every snapshot file as dataset "/case" so each file is self-describing.
   SnapshotWriter(std::filesystem::path dir, std::string case_text, std::string basename = "particles");
 
-  // Writes dir/<basename>_NNNNNN.h5 (NNNNNN = count() before the call), closes it,
-  // then atomically replaces dir/<basename>.xdmf (temporary file + rename).
-  // Datasets: /case, /position (N x 3, "m"), one per field, each with a "unit"
-  // attribute; root attributes "time", "step" and, if set, "kind_legend".
+  // Writes dir/<basename>_NNNNNN.h5 (NNNNNN = count() before the call), then replaces
+  // dir/<basename>.xdmf; each file is built in memory and put in place whole (temporary
+  // file + rename), so that a failure (a full disk) leaves neither a broken snapshot nor
+  // an index that lists one. Datasets: /case, /position (N x 3, "m"), one per field, each
+  // with a "unit" attribute; root attributes "time", "step" and, if set, "kind_legend".
   // Throws std::invalid_argument for inconsistent input (sizes, names, time) and
-  // std::runtime_error naming the path when a file operation fails.
+  // std::runtime_error naming the path and the reason when a file operation fails.
   std::filesystem::path write(const Snapshot& s);
 
   // Continues the series that an interrupted run wrote to dir: keeps the first `count` snapshots of

@@ -33,6 +33,20 @@ void NeighbourList::scale_smoothing_with_porosity(double max_scale) {
   built_ = false;
 }
 
+int NeighbourList::periodic_cells(double period, const char* what) const {
+  const double cell = radius_ * max_scale_;
+  const int n = static_cast<int>(std::floor(period / cell));
+  if (n < 3)
+    throw std::invalid_argument(fmt::format(
+        "periodic {} {:.6g} m is shorter than three neighbour-search radii ({:.6g} m)", what, period, 3 * cell));
+  return n;
+}
+
+void NeighbourList::check_periodic_domain(const Domain& domain) const {
+  if (domain.periodic_x) (void)periodic_cells(domain.period(), "length");
+  if (domain.periodic_z) (void)periodic_cells(domain.period_z(), "height");
+}
+
 int NeighbourList::column_of(double x) const {
   const int c = static_cast<int>(std::floor((x - x0_) / cell_x_));
   return std::clamp(c, 0, ncol_ - 1);
@@ -56,16 +70,6 @@ void NeighbourList::build(ParticleSet& ps, const Domain& domain) {
   if (n == 0) xmin = xmax = zmin = zmax = 0.0;
   periodic_ = domain.periodic_x;
   const double cell = radius_ * max_scale_;
-  // Cells that tile a period exactly, at least three (each pair found once).
-  auto periodic_cells = [&](double period, const char* what) {
-    const int n = static_cast<int>(std::floor(period / cell));
-    if (n < 3)
-      throw std::invalid_argument(
-          fmt::format("periodic {} {:.6g} m is shorter than three neighbour-search radii "
-                      "({:.6g} m)",
-                      what, period, 3 * cell));
-    return n;
-  };
   if (periodic_) {
     ncol_ = periodic_cells(domain.period(), "length");
     x0_ = domain.x_min;

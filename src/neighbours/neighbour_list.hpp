@@ -36,6 +36,10 @@ class NeighbourList {
   void scale_smoothing_with_porosity(double max_scale);
   // Rebuilds cells and pairs. Reorders the particle set (the indices change).
   void build(ParticleSet& ps, const Domain& domain);
+  // Throws std::invalid_argument when a periodic period of domain is shorter than three cells (each
+  // the search radius times the largest smoothing scale): the cells of a period must not see a
+  // neighbour cell twice. build() throws the same.
+  void check_periodic_domain(const Domain& domain) const;
   // Tells the list how far particles may have moved since the last call (an upper bound).
   void add_displacement(double max_step_displacement) {
     moved_ += max_step_displacement;
@@ -78,6 +82,8 @@ class NeighbourList {
   void for_each_candidate(double x, double z, const Domain& domain, Fn&& f) const;
 
  private:
+  // The cells that tile a period exactly, at least three (else std::invalid_argument).
+  [[nodiscard]] int periodic_cells(double period, const char* what) const;
   [[nodiscard]] int column_of(double x) const;
   [[nodiscard]] int row_of(double z) const;
   void sort_by_cell(ParticleSet& ps, const Domain& domain);

@@ -19,6 +19,13 @@ namespace fs = std::filesystem;
 // replaced it on disk, so that every variant runs the program the study started with.
 fs::path this_executable() { return "/proc/self/exe"; }
 
+std::string signal_name(int signal) {
+  const char* abbreviation = ::sigabbrev_np(signal);
+  const char* description = ::strsignal(signal);
+  return std::string(abbreviation ? std::string("SIG") + abbreviation : "signal " + std::to_string(signal)) +
+         (description ? std::string(" (") + description + ")" : "");
+}
+
 namespace {
 
 using steady = std::chrono::steady_clock;
@@ -84,7 +91,8 @@ std::vector<JobEnd> run_jobs(const fs::path& executable, const std::vector<Job>&
     if (it == running.end()) continue;
     JobEnd end;
     end.name = jobs[it->second.job].name;
-    end.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    end.signal = WIFSIGNALED(status) ? WTERMSIG(status) : 0;
+    end.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + end.signal;
     end.seconds = std::chrono::duration<double>(steady::now() - it->second.since).count();
     running.erase(it);
     ended(end);

@@ -17,8 +17,12 @@ struct Job {
 struct JobEnd {
   std::string name;
   int exit_code = 0;  // 128 + the signal when a signal ended it
+  int signal = 0;     // the signal that ended it, 0 when it exited
   double seconds = 0.0;
 };
+
+// "SIGSEGV (Segmentation fault)": a signal's name and description.
+std::string signal_name(int signal);
 
 // Runs executable with each job's arguments, at most jobs at a time, in order; calls started(job,
 // running) as each starts and ended(end) as each ends. Each child runs in its own process group. Once
