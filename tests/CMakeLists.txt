@@ -60,3 +60,18 @@ add_test(NAME Study.RunsVariantsAndWritesTheTable
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/study_runs_variants.sh $<TARGET_FILE:gravelsph> ${CMAKE_SOURCE_DIR})
 set_tests_properties(Study.RunsVariantsAndWritesTheTable PROPERTIES LABELS unit TIMEOUT 300
                      ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=passive")
+
+# Faults of a run and its folder (tests/run_folder_faults.sh SCENARIO), each on a coarse still-water run.
+function(gravelsph_fault name scenario)
+  add_test(NAME RunFolderFaults.${name} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_folder_faults.sh
+                                                $<TARGET_FILE:gravelsph> ${CMAKE_SOURCE_DIR} ${scenario})
+  set_tests_properties(RunFolderFaults.${name} PROPERTIES LABELS unit TIMEOUT 300 SKIP_RETURN_CODE 77
+                       ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=passive")
+endfunction()
+gravelsph_fault(AFullDiskStopsTheRunAndLosesNothing full_disk)
+gravelsph_fault(AKillDuringACheckpointWriteLosesNothing kill_in_checkpoint)
+gravelsph_fault(ResumeFallsBackFromADamagedCheckpoint damaged_checkpoint)
+gravelsph_fault(AFolderBeingWrittenIsRefused locked_folder)
+gravelsph_fault(OverwriteRefusesTheUsersFiles overwrite_foreign)
+gravelsph_fault(ResumeRefusesAnEditedCase edited_case)
+gravelsph_fault(ThreadsBeyondTheMachineAreRefused too_many_threads)

@@ -433,5 +433,47 @@ TEST(CaseFile, IncludeCycleAndMissingIncludeAreErrors) {
   }
 }
 
+TEST(CaseFile, AMissingIncludeNamesThePathItWasLookedForAs) {
+  IncludeFiles f;
+  const auto path = f.write("c.toml", "include = \"beds/missing.toml\"\n");
+  try {
+    CaseFile::load(path, test_schema());
+    FAIL() << "a missing include was accepted";
+  } catch (const CaseError& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("looked for as " + (f.dir / "beds" / "missing.toml").string() + ": no such file"),
+              std::string::npos)
+        << msg;
+    EXPECT_NE(msg.find("an include is relative to the file that includes it"), std::string::npos) << msg;
+  }
+}
+
+// A device (/dev/zero would give 2 GB of zeros before a parse error) and an oversized file are refused
+// without being read.
+TEST(CaseFile, OnlyRegularFilesUnderTheSizeLimitAreRead) {
+  IncludeFiles f;
+  auto error_of = [&](const std::string& include) {
+    try {
+      CaseFile::load(f.write("c.toml", "include = \"" + include + "\"\n"), test_schema());
+    } catch (const CaseError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(error_of("/dev/zero").find("it is a device, not a regular file"), std::string::npos);
+  EXPECT_NE(error_of(f.dir.string()).find("it is a folder"), std::string::npos);
+  f.write("big.toml", std::string(max_case_file_bytes + 1, '#'));
+  EXPECT_NE(error_of("big.toml").find("more than the 1048576 a case file may have"), std::string::npos)
+      << error_of("big.toml");
+  try {
+    CaseFile::load("/dev/zero", test_schema());
+    FAIL() << "/dev/zero was read as a case file";
+  } catch (const CaseError& e) {
+    EXPECT_NE(std::string(e.what()).find("/dev/zero: error: cannot read the case file: it is a device"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace gs::config

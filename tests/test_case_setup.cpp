@@ -1,4 +1,5 @@
 // Checks across several case parameters are reported like the schema's: at the key, with the line.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -145,7 +146,7 @@ TEST(CaseSetup, ParticlePressureEquationWithoutShiftingIsWarnedAbout) {
   auto warned = [](const char* equation, const char* shifting) {
     const auto c =
         gs::config::CaseFile::load(std::string(GRAVELSPH_SOURCE_DIR) + "/cases/b1_q90_uniform.toml", gs::case_schema(),
-                                   {"numerics.scheme=\"isph\"", "numerics.particle_spacing=0.02",
+                                   {"numerics.scheme=\"isph\"", "numerics.particle_spacing=0.01",
                                     std::string("isph.pressure_equation=\"") + equation + "\"",
                                     std::string("shifting.type=\"") + shifting + "\""});
     bool found = false;
@@ -156,4 +157,32 @@ TEST(CaseSetup, ParticlePressureEquationWithoutShiftingIsWarnedAbout) {
   EXPECT_TRUE(warned("particle", "fickian"));
   EXPECT_FALSE(warned("particle", "optimised"));
   EXPECT_FALSE(warned("mesh", "none"));
+}
+
+// What `run` would refuse before its first step, set-up refuses, so that `check` does too.
+TEST(CaseSetup, CaseNameMustNameAFolderInsideRuns) {
+  for (const char* name : {"../../escaped", "/tmp/abs", "a b", ".."}) {
+    const auto e = errors_of(dam_break, {fmt::format("case.name=\"{}\"", name)});
+    ASSERT_EQ(e.size(), 1u) << name;
+    EXPECT_EQ(e[0].key, "case.name");
+    EXPECT_NE(e[0].message.find("cannot name the run folder"), std::string::npos) << e[0].message;
+  }
+}
+
+TEST(CaseSetup, PeriodicBoxShorterThanThreeSearchRadiiIsAnError) {
+  const std::string tg =
+      "[case]\nname = \"tg\"\n[geometry]\ntype = \"taylor_green\"\nbox_length = 0.05\n"
+      "[numerics]\nparticle_spacing = 0.01\nend_time = 0.1\n[output]\nsnapshot_interval = 0.05\n";
+  const auto e = errors_of(tg);
+  ASSERT_EQ(e.size(), 1u);
+  EXPECT_EQ(e[0].key, "geometry.box_length");
+  EXPECT_NE(e[0].message.find("shorter than three neighbour-search radii"), std::string::npos) << e[0].message;
+}
+
+TEST(CaseSetup, ProbeOutsideTheDomainIsAnError) {
+  const auto e = errors_of(dam_break, {"output.probes=[[0.1, 0.01], [5.0, 0.01]]"});
+  ASSERT_EQ(e.size(), 1u);
+  EXPECT_EQ(e[0].key, "output.probes");
+  EXPECT_NE(e[0].message.find("point 2 (x, z) = (5, 0.01) m lies outside the domain"), std::string::npos)
+      << e[0].message;
 }

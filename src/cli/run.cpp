@@ -99,18 +99,18 @@ int run_worker(CaseSetup& s, const RunArgs& a, const config::CaseFile& c) {
   return exit_success;
 }
 
-// Where the failed run leaves its folder: the checkpoint it can go on from, if any.
+// After a write failed: the checkpoint the run can go on from once the disk has room, if any.
 std::string what_is_kept(const fs::path& dir) {
   const fs::path checkpoint = dir / "checkpoint.h5";
   try {
     if (fs::exists(checkpoint))
-      return fmt::format("; {} keeps the state at t = {:.6g} s: `gravelsph run --resume {}` continues from it",
+      return fmt::format("; {} keeps the state at t = {:.6g} s, from which `gravelsph run --resume {}` continues",
                          checkpoint.string(), io::CheckpointReader(checkpoint).section("state").real("time"),
                          dir.string());
   } catch (const std::exception&) {
     // an unreadable checkpoint: the resume will say so
   }
-  return "";
+  return fmt::format("; {} holds no checkpoint to continue from", dir.string());
 }
 
 // A resume that falls back from a damaged checkpoint.h5 keeps it aside, as checkpoint.rejected.h5, so
@@ -170,9 +170,10 @@ int run_writer(const RunArgs& a, const config::CaseFile& c, CaseSetup& s) {
   } catch (const std::exception& e) {
     // The failure itself may be the disk's: what follows is written if it can be, and the message
     // that reaches the user is the first failure's.
-    std::string message = e.what() + what_is_kept(dir);
+    std::string message = e.what();
+    if (dynamic_cast<const io::WriteFailed*>(&e)) message += what_is_kept(dir);
     try {
-      log.line("error: " + message);
+      log.record("error: " + message);  // standard error gets it from main()
     } catch (const std::exception&) {
       // the log cannot take it: standard error has it
     }

@@ -159,11 +159,16 @@ void write_checkpoint(const std::filesystem::path& file, const std::function<voi
   note_written(file);
   note_written(previous_checkpoint(file));
   try {
-    OutputFile out(temporary, OutputFile::Mode::Truncate);
+    OutputFile out(temporary, OutputFile::Mode::Truncate, file);
     out.write(image);
     out.sync();
     out.close();
-    verify_checkpoint(temporary);
+    try {
+      verify_checkpoint(temporary);
+    } catch (const std::runtime_error& e) {
+      throw WriteFailed(fmt::format("{}: the checkpoint written does not read back as written: {}", file.string(),
+                                    e.what()));
+    }
     keep_as_previous(file);
     rename_file(temporary, file);
   } catch (...) {

@@ -10,7 +10,11 @@ void Log::open(const std::filesystem::path& file) { file_.emplace(file, OutputFi
 void Log::line(std::string_view text) {
   if (quiet_) return;
   std::fprintf(stderr, "%.*s\n", static_cast<int>(text.size()), text.data());
-  if (file_) file_->write(std::string(text) + '\n');
+  record(text);
+}
+
+void Log::record(std::string_view text) {
+  if (!quiet_ && file_) file_->write(std::string(text) + '\n');
 }
 
 }  // namespace gs::io

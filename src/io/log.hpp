@@ -13,6 +13,8 @@ class Log {
  public:
   void open(const std::filesystem::path& file);
   void line(std::string_view text);
+  // A line for log.txt alone (what standard error has been told otherwise).
+  void record(std::string_view text);
   // Drops every line from now on (the ranks of an MPI run other than the first).
   void silence() { quiet_ = true; }
 

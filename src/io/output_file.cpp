@@ -16,24 +16,26 @@ namespace gs::io {
 namespace fs = std::filesystem;
 
 void fail(const fs::path& file, std::string_view what, int error) {
-  throw std::runtime_error(fmt::format("{}: {} failed: {}", file.string(), what, std::strerror(error)));
+  throw WriteFailed(fmt::format("{}: {} failed: {}", file.string(), what, std::strerror(error)));
 }
 
-OutputFile::OutputFile(fs::path file, Mode mode) : path_(std::move(file)) {
+OutputFile::OutputFile(fs::path file, Mode mode, fs::path shown)
+    : path_(std::move(file)), shown_(shown.empty() ? path_ : std::move(shown)) {
   note_written(path_);
   const int flags = O_WRONLY | O_CREAT | O_CLOEXEC | (mode == Mode::Append ? O_APPEND : O_TRUNC);
   do fd_ = ::open(path_.c_str(), flags, 0644);
   while (fd_ < 0 && errno == EINTR);
-  if (fd_ < 0) fail(path_, "opening the file for writing", errno);
+  if (fd_ < 0) fail(shown_, "opening the file for writing", errno);
 }
 
 OutputFile::OutputFile(OutputFile&& other) noexcept
-    : path_(std::move(other.path_)), fd_(std::exchange(other.fd_, -1)) {}
+    : path_(std::move(other.path_)), shown_(std::move(other.shown_)), fd_(std::exchange(other.fd_, -1)) {}
 
 OutputFile& OutputFile::operator=(OutputFile&& other) noexcept {
   if (this != &other) {
     if (fd_ >= 0) ::close(fd_);
     path_ = std::move(other.path_);
+    shown_ = std::move(other.shown_);
     fd_ = std::exchange(other.fd_, -1);
   }
   return *this;
@@ -44,7 +46,7 @@ OutputFile::~OutputFile() {
 }
 
 void OutputFile::write(std::span<const std::byte> bytes) {
-  if (fd_ < 0) throw std::logic_error(path_.string() + ": written after it was closed");
+  if (fd_ < 0) throw std::logic_error(shown_.string() + ": written after it was closed");
   const off_t before = ::lseek(fd_, 0, SEEK_END);
   std::size_t done = 0;
   while (done < bytes.size()) {
@@ -54,21 +56,21 @@ void OutputFile::write(std::span<const std::byte> bytes) {
       const int error = n < 0 ? errno : ENOSPC;
       // The part that went in is cut off again, so that the file ends where the last whole write did.
       if (before >= 0 && ::ftruncate(fd_, before) != 0)
-        fail(path_, "writing (and cutting the part written off again)", error);
-      fail(path_, "writing", error);
+        fail(shown_, "writing (and cutting the part written off again)", error);
+      fail(shown_, "writing", error);
     }
     done += static_cast<std::size_t>(n);
   }
 }
 
 void OutputFile::sync() {
-  if (::fsync(fd_) != 0) fail(path_, "flushing to the disk", errno);
+  if (::fsync(fd_) != 0) fail(shown_, "flushing to the disk", errno);
 }
 
 void OutputFile::close() {
   if (fd_ < 0) return;
   const int fd = std::exchange(fd_, -1);
-  if (::close(fd) != 0 && errno != EINTR) fail(path_, "closing", errno);
+  if (::close(fd) != 0 && errno != EINTR) fail(shown_, "closing", errno);
 }
 
 void sync_folder(const fs::path& dir) {
@@ -92,7 +94,7 @@ void replace_file(const fs::path& file, std::span<const std::byte> contents) {
   temporary += ".tmp";
   note_written(file);
   try {
-    OutputFile out(temporary, OutputFile::Mode::Truncate);
+    OutputFile out(temporary, OutputFile::Mode::Truncate, file);
     out.write(contents);
     out.sync();
     out.close();

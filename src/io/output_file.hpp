@@ -9,14 +9,23 @@
 #include <cstddef>
 #include <filesystem>
 #include <span>
+#include <stdexcept>
 #include <string_view>
 
 namespace gs::io {
 
+// A file that could not be written (or flushed, renamed, listed): its message names the file and the
+// system's reason.
+class WriteFailed : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 class OutputFile {
  public:
   enum class Mode { Truncate, Append };
-  OutputFile(std::filesystem::path file, Mode mode);
+  // Messages name `shown` when given (the file that a temporary one will replace), else file.
+  OutputFile(std::filesystem::path file, Mode mode, std::filesystem::path shown = {});
   OutputFile(OutputFile&& other) noexcept;
   OutputFile& operator=(OutputFile&& other) noexcept;
   OutputFile(const OutputFile&) = delete;
@@ -33,7 +42,7 @@ class OutputFile {
   [[nodiscard]] const std::filesystem::path& path() const { return path_; }
 
  private:
-  std::filesystem::path path_;
+  std::filesystem::path path_, shown_;
   int fd_ = -1;
 };
 
@@ -50,7 +59,7 @@ void rename_file(const std::filesystem::path& from, const std::filesystem::path&
 // Flushes a folder's entries (the renames in it) to the disk.
 void sync_folder(const std::filesystem::path& dir);
 
-// Throws std::runtime_error "FILE: WHAT failed: REASON" with the text of errno value `error`.
+// Throws WriteFailed "FILE: WHAT failed: REASON" with the text of errno value `error`.
 [[noreturn]] void fail(const std::filesystem::path& file, std::string_view what, int error);
 
 }  // namespace gs::io
