@@ -75,3 +75,17 @@ gravelsph_fault(AFolderBeingWrittenIsRefused locked_folder)
 gravelsph_fault(OverwriteRefusesTheUsersFiles overwrite_foreign)
 gravelsph_fault(ResumeRefusesAnEditedCase edited_case)
 gravelsph_fault(ThreadsBeyondTheMachineAreRefused too_many_threads)
+
+# The command line's contract (tests/exit_codes.sh SCENARIO): the exit status of every command, --version.
+add_test(NAME ExitCodes.EveryCommandFollowsTheContract
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/exit_codes.sh $<TARGET_FILE:gravelsph> ${CMAKE_SOURCE_DIR} contract)
+add_test(NAME ExitCodes.VersionNamesTheVersionAndTheCommit
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/exit_codes.sh $<TARGET_FILE:gravelsph> ${CMAKE_SOURCE_DIR} version)
+set_tests_properties(ExitCodes.EveryCommandFollowsTheContract ExitCodes.VersionNamesTheVersionAndTheCommit
+                     PROPERTIES LABELS unit TIMEOUT 120 ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=passive")
+
+# The hostile-input corpus (tests/hostile/, expected.tsv): check and run refuse each file alike.
+add_test(NAME HostileInputs.CheckAndRunRefuseEachAlike
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hostile_inputs.sh $<TARGET_FILE:gravelsph> ${CMAKE_SOURCE_DIR})
+set_tests_properties(HostileInputs.CheckAndRunRefuseEachAlike PROPERTIES LABELS unit TIMEOUT 300
+                     ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=passive")

@@ -5,6 +5,7 @@
 # A failing variant is marked failed and does not stop the other; --only selects variants by name and
 # --threads sets the threads of each run.
 # A study interrupted with SIGINT while its run writes checkpoints resumes that run.
+# A variant whose run is killed by a signal (a crash) is reported failed, with the signal.
 #   tests/study_runs_variants.sh GRAVELSPH SOURCE_DIR
 set -euo pipefail
 gravelsph=$1 source=$2
@@ -120,3 +121,21 @@ grep -q "interrupted" "$work/long.err" || fail "the study did not report the int
 grep -q "start wcsph (resumed from its checkpoint" "$work/resumed.err" || fail "not resumed: $(cat "$work/resumed.err")"
 grep -q "^wcsph,finished," "$work/long/table.csv" || fail "the resumed run did not finish: $(cat "$work/long/table.csv")"
 echo "interrupted study resumed: $(grep 'resumed from t' "$work/long/wcsph/log.txt")"
+
+# A variant whose run crashes (SIGSEGV sent to it) is failed, with the signal's name, not interrupted.
+ulimit -c 0
+"$gravelsph" study "$work/long.toml" --out "$work/crash" > /dev/null 2> "$work/crash.err" &
+pid=$!
+for _ in $(seq 300); do
+  [ -f "$work/crash/wcsph/checkpoint.h5" ] && break
+  sleep 0.1
+done
+run_pid=$(pgrep -P "$pid" -f "run .*--out $work/crash/wcsph") || fail "no run of the study to crash"
+kill -SEGV "$run_pid"
+status=0
+wait "$pid" || status=$?
+[ "$status" -eq 1 ] || fail "a study with a crashed variant should end with 1, not $status: $(cat "$work/crash.err")"
+grep -q "FAILED wcsph (killed by SIGSEGV (Segmentation fault))" "$work/crash.err" ||
+  fail "the crash is not reported with its signal: $(cat "$work/crash.err")"
+grep -q "^wcsph,failed," "$work/crash/table.csv" || fail "the crashed variant is not failed: $(cat "$work/crash/table.csv")"
+echo "crashed variant: $(grep 'FAILED wcsph' "$work/crash.err")"

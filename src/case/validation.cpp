@@ -36,7 +36,7 @@ void validate_set_up(const config::CaseFile& c, const CaseSetup& s) {
   std::vector<config::Diagnostic> errors;
   const std::string& name = c.string("case.name");
   if (!io::is_plain_name(name))
-    errors.push_back(c.locate("case.name", fmt::format("'{}' cannot name the run folder (runs/<case.name>): use "
+    errors.push_back(c.locate("case.name", fmt::format("{:?} cannot name the run folder (runs/<case.name>): use "
                                                        "letters, digits, '_', '-' and '.' only",
                                                        name)));
   try {
