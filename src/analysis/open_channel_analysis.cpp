@@ -17,6 +17,7 @@
 #include "column/column_model.hpp"
 #include "io/csv_writer.hpp"
 #include "io/hdf5_read.hpp"
+#include "io/output_file.hpp"
 
 namespace gs {
 
@@ -462,7 +463,7 @@ void write_open_channel_analysis(const fs::path& run, const OpenChannelAnalysis&
                    a.reference, value(a.rmse_u_roughness), value(a.rmse_dudz_roughness), value(a.rmse_u_free),
                    value(a.rmse_dudz_free));
   t += fmt::format("\n[noise]\npressure = {}\nvelocity = {}\n", value(a.pressure_noise), value(a.velocity_scatter));
-  std::ofstream(dir / "summary.toml") << t;
+  io::replace_file(dir / "summary.toml", t);
 
   io::CsvWriter prof(
       dir / "profiles.csv",

@@ -10,6 +10,7 @@
 #include "case/setup.hpp"
 #include "config/case_file.hpp"
 #include "io/csv_reader.hpp"
+#include "io/output_file.hpp"
 
 namespace gs {
 
@@ -66,9 +67,7 @@ void write_standing_wave_analysis(const fs::path& run, const StandingWaveAnalysi
       value(a.fit.period), value(a.period_error), a.fit.crossings, value(a.fit.first_extreme),
       value(a.fit.amplitude_rate), value(a.energy_rate_from_surface), value(a.fit.kinetic_energy_rate),
       value(a.mechanical_energy_loss), value(a.level_change));
-  std::ofstream out(dir / "summary.toml");
-  out << t;
-  if (!out) throw std::runtime_error("cannot write " + (dir / "summary.toml").string());
+  io::replace_file(dir / "summary.toml", t);
 }
 
 std::string describe(const StandingWaveAnalysis& a) {

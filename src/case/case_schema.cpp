@@ -427,16 +427,19 @@ void output_section(config::Schema& s) {
                 "What a run writes to its folder: HDF5 snapshots with an XDMF index (open `particles.xdmf` in "
                 "ParaView), diagnostics.csv (energies, mass, density variation), probes.csv (pressure at the probe "
                 "points), case-specific series (front.csv for the dam break, standing_wave.csv for the standing "
-                "wave's gauges, open_channel.csv) and log.txt.");
+                "wave's gauges, open_channel.csv) and log.txt. manifest.txt lists every file the run wrote (`run "
+                "--overwrite` removes those and refuses a folder holding anything else), and run.lock keeps a "
+                "second gravelsph from writing the folder while a run or a resume does.");
   s.real("output.snapshot_interval", std::nullopt, "s", "simulated time between snapshots", Range{}.above(0));
   s.real("output.diagnostics_interval", 0.0, "s",
          "simulated time between rows of diagnostics.csv, probes.csv and the case-specific series (0: every "
          "time step)",
          Range{}.at_least(0));
-  s.points("output.probes", "m", "pressure probes, a list of [x, z] points");
+  s.points("output.probes", "m", "pressure probes, a list of [x, z] points inside the domain");
   s.real("output.checkpoint_interval", 300.0, "s",
-         "wall-clock time between checkpoints (checkpoint.h5, also written at the end and on an interrupt), from "
-         "which `gravelsph run --resume RUN` continues a killed run exactly; 0: none",
+         "wall-clock time between checkpoints (checkpoint.h5, also written at the end and on an interrupt; the "
+         "one it replaces is kept as checkpoint.previous.h5), from which `gravelsph run --resume RUN` continues a "
+         "killed run exactly, or from the one before when checkpoint.h5 is damaged; 0: none",
          Range{}.at_least(0));
 }
 

@@ -2,13 +2,17 @@
 
 #include <toml++/toml.h>
 
+#include "io/checkpoint.hpp"
+
 namespace gs::study {
 
 namespace fs = std::filesystem;
 
 RunStatus run_status(const fs::path& dir) {
   if (!fs::is_directory(dir) || fs::is_empty(dir)) return RunStatus::Absent;
-  const bool checkpoint = fs::exists(dir / "checkpoint.h5");
+  // The one before counts too: a resume falls back to it when the newest is damaged.
+  const bool checkpoint =
+      fs::exists(dir / "checkpoint.h5") || fs::exists(io::previous_checkpoint(dir / "checkpoint.h5"));
   if (fs::exists(dir / "summary.toml")) {
     try {
       const toml::table summary = toml::parse_file((dir / "summary.toml").string());

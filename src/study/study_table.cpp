@@ -12,6 +12,7 @@
 #include <stdexcept>
 
 #include "io/csv_reader.hpp"
+#include "io/output_file.hpp"
 
 namespace gs::study {
 
@@ -135,16 +136,15 @@ TableRow table_row(const std::string& variant, const std::string& status, const 
 }
 
 void write_table(const fs::path& file, const std::vector<TableRow>& rows) {
-  std::ofstream out(file);
-  out << "variant,status,case,geometry,scheme";
-  for (const auto& c : table_columns()) out << ',' << c;
-  out << '\n';
+  std::string out = "variant,status,case,geometry,scheme";
+  for (const auto& c : table_columns()) out += ',' + c;
+  out += '\n';
   for (const auto& r : rows) {
-    out << fmt::format("{},{},{},{},{}", r.variant, r.status, r.case_name, r.geometry, r.scheme);
-    for (const double v : r.values) out << ',' << (std::isfinite(v) ? fmt::format("{:.6g}", v) : std::string("nan"));
-    out << '\n';
+    out += fmt::format("{},{},{},{},{}", r.variant, r.status, r.case_name, r.geometry, r.scheme);
+    for (const double v : r.values) out += ',' + (std::isfinite(v) ? fmt::format("{:.6g}", v) : std::string("nan"));
+    out += '\n';
   }
-  if (!out) throw std::runtime_error("cannot write " + file.string());
+  io::replace_file(file, out);
 }
 
 }  // namespace gs::study
