@@ -6,6 +6,7 @@
 
 #include <csignal>
 #include <fstream>
+#include <functional>
 
 #include "io/manifest.hpp"
 #include "io/output_file.hpp"
@@ -135,4 +136,12 @@ TEST_F(InTempDir, TheLockIsReleasedWhenItsHolderIsKilled) {
   ::kill(child, SIGKILL);
   ::waitpid(child, nullptr, 0);
   EXPECT_TRUE(gs::io::FolderLock::try_lock("held").has_value()) << "a killed holder releases the lock";
+}
+
+TEST_F(InTempDir, AnEditedManifestNeverReachesOutsideItsFolder) {
+  finished_run("mine");
+  touch("precious.txt");
+  std::ofstream("mine/manifest.txt", std::ios::app) << "../precious.txt\n/etc\n..\n";
+  EXPECT_EQ(gs::io::create_run_folder("mine", "db", true).dir, fs::path("mine"));
+  EXPECT_TRUE(fs::exists("precious.txt"));
 }

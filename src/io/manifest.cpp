@@ -10,6 +10,7 @@
 #include <map>
 #include <mutex>
 #include <stdexcept>
+#include <string_view>
 
 #include "io/output_file.hpp"
 
@@ -27,13 +28,20 @@ std::map<std::string, std::set<std::string>> manifests;
 
 std::string key_of(const fs::path& dir) { return fs::absolute(dir.empty() ? fs::path(".") : dir).lexically_normal(); }
 
+// A name of the folder itself: no '/' but a folder's trailing one, not "." or "..". Anything else in a
+// manifest (an edited one) lists nothing, so that --overwrite never reaches outside the folder.
+bool entry_of_the_folder(std::string_view name) {
+  if (name.ends_with('/')) name.remove_suffix(1);
+  return !name.empty() && name != "." && name != ".." && name.find('/') == std::string_view::npos;
+}
+
 std::set<std::string> read_entries(const fs::path& manifest) {
   std::ifstream in(manifest);
   if (!in) throw std::runtime_error(fmt::format("{}: cannot be read", manifest.string()));
   std::set<std::string> names;
   // A last line without its line break was cut short by a kill: it lists nothing.
   for (std::string line; std::getline(in, line);)
-    if (!in.eof() && !line.empty() && line.front() != '#') names.insert(line);
+    if (!in.eof() && !line.empty() && line.front() != '#' && entry_of_the_folder(line)) names.insert(line);
   return names;
 }
 
