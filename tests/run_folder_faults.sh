@@ -192,6 +192,7 @@ locked_folder() {
   says "another gravelsph (process $pid) is writing $dir" "a resume of a running run"
   echo "resume while running: $(cat "$work/err")"
   expect 2 "a new run into a running run's folder" "$gravelsph" run "$case_file" --out "$dir" "${coarse[@]}"
+  says "is writing $dir" "a new run into a running run's folder"
   expect 2 "an --overwrite of a running run's folder" "$gravelsph" run "$case_file" --out "$dir" "${coarse[@]}" \
     --overwrite
   says "is writing $dir" "an --overwrite of a running run's folder"

@@ -111,6 +111,7 @@ TEST_F(InTempDir, AFolderThatIsBeingWrittenIsRefused) {
   const gs::io::RunFolder first = gs::io::create_run_folder("busy", "db", false);
   EXPECT_NE(refusal([] { gs::io::lock_run_folder("busy"); }).find("is writing busy"), std::string::npos);
   EXPECT_NE(refusal([] { gs::io::create_run_folder("busy", "db", true); }).find("is writing busy"), std::string::npos);
+  EXPECT_NE(refusal([] { gs::io::create_run_folder("busy", "db", false); }).find("is writing busy"), std::string::npos);
   // Two new runs of one case: the second takes the next folder.
   EXPECT_EQ(gs::io::create_run_folder({}, "db", false).dir, fs::path("runs/db"));
 }

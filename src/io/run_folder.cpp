@@ -41,7 +41,13 @@ void require_only_run_files(const fs::path& dir) {
         dir.string(), fmt::join(foreign, ", "), (dir / manifest_name).string()));
 }
 
+// Whether another gravelsph holds the lock of dir, which holds a lock file already (none is created).
+bool in_use(const fs::path& dir) {
+  return fs::exists(dir / lock_name) && !FolderLock::try_lock(dir).has_value();
+}
+
 std::string taken_message(const fs::path& dir) {
+  if (in_use(dir)) return in_use_message(dir);
   return fmt::format("run folder {} is not empty (an earlier run?); choose another --out or add --overwrite",
                      dir.string());
 }
@@ -51,6 +57,7 @@ std::optional<RunFolder> take(const fs::path& dir, bool overwrite, bool numbered
   if (!vacant(dir)) {
     if (numbered && !overwrite) return std::nullopt;
     if (!overwrite) throw std::invalid_argument(taken_message(dir));
+    if (in_use(dir)) throw std::invalid_argument(in_use_message(dir));
     require_only_run_files(dir);
   }
   fs::create_directories(dir);
