@@ -80,10 +80,12 @@ class LoadRun(unittest.TestCase):
         self.assertEqual(s.time_unit, "s")
         self.assertEqual(s["position"].shape, (len(s), 3))
         np.testing.assert_array_equal(s["position"][:, 1], 0.0)
-        version = re.match(r"gravelsph (\S+):", (self.run.path / "log.txt").read_text()).group(1)
-        self.assertEqual(s.attributes["gravelsph_version"], version)
+        logged = re.match(r"gravelsph (\S+) \(commit ([^)]+)\):", (self.run.path / "log.txt").read_text())
+        self.assertIsNotNone(logged, "log.txt opens with the version and the commit")
+        self.assertEqual(s.attributes["gravelsph_version"], logged.group(1))
         if "gravelsph_commit" in s.attributes:
             self.assertRegex(s.attributes["gravelsph_commit"], r"^[0-9a-f]{12}(-dirty)?$")
+            self.assertEqual(s.attributes["gravelsph_commit"], logged.group(2))
         self.assertEqual(s.case, self.run.case)
 
     def test_each_particle_keeps_its_id(self):

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include "config/case_file.hpp"
 #include "sim/styles.hpp"
 
 namespace gs {
@@ -272,16 +273,19 @@ void output_section(config::Schema& s) {
                 "What a run writes to its folder: HDF5 snapshots with an XDMF index (open `particles.xdmf` in "
                 "ParaView), diagnostics.csv (energies, mass, density variation), probes.csv (pressure at the probe "
                 "points), case-specific series (front.csv for the dam break, standing_wave.csv for the standing "
-                "wave's gauges, open_channel.csv) and log.txt.");
+                "wave's gauges, open_channel.csv) and log.txt. manifest.txt lists every file the run wrote (`run "
+                "--overwrite` removes those and refuses a folder holding anything else), and run.lock keeps a "
+                "second gravelsph from writing the folder while a run or a resume does.");
   s.real("output.snapshot_interval", std::nullopt, "s", "simulated time between snapshots", Range{}.above(0));
   s.real("output.diagnostics_interval", 0.0, "s",
          "simulated time between rows of diagnostics.csv, probes.csv and the case-specific series (0: every "
          "time step)",
          Range{}.at_least(0));
-  s.points("output.probes", "m", "pressure probes, a list of [x, z] points");
+  s.points("output.probes", "m", "pressure probes, a list of [x, z] points inside the domain");
   s.real("output.checkpoint_interval", 300.0, "s",
-         "wall-clock time between checkpoints (checkpoint.h5, also written at the end and on an interrupt), from "
-         "which `gravelsph run --resume RUN` continues a killed run exactly; 0: none",
+         "wall-clock time between checkpoints (checkpoint.h5, also written at the end and on an interrupt; the "
+         "one it replaces is kept as checkpoint.previous.h5), from which `gravelsph run --resume RUN` continues a "
+         "killed run exactly, or from the one before when checkpoint.h5 is damaged; 0: none",
          Range{}.at_least(0));
 }
 
@@ -319,6 +323,15 @@ std::string parameter_reference() {
          "and `gravelsph run` with the file, line and column and what is allowed. Any parameter can be overridden "
          "on the command line with `--set section.key=value` (the value in TOML syntax). A run folder keeps the "
          "case as given (`case.toml`) and every parameter with its final value (`resolved.toml`).\n\n" +
+         fmt::format(
+             "## include\n\n"
+             "A case file may begin with `include = \"FILE\"`: FILE is read first, and the including file's values "
+             "replace those it sets (the paper's cases include their bed from `cases/beds/` so). FILE is relative to "
+             "the file that includes it (an absolute path is taken as it is) and must be a regular file of at most "
+             "{} bytes; it may include another file in turn, up to {} deep, but never itself. An include that is "
+             "not found names the path it was looked for as. The run folder's `case.toml` shows every included "
+             "file, commented out, after the case.\n\n",
+             config::max_case_file_bytes, config::max_include_depth) +
          case_schema().markdown();
 }
 

@@ -11,6 +11,7 @@
 #include "observers/standing_wave.hpp"
 #include "sim/styles.hpp"
 #include "case/bed_setup.hpp"
+#include "case/validation.hpp"
 #include "column/column_model.hpp"
 #include "geometry/layouts.hpp"
 #include "geometry/open_channel.hpp"
@@ -270,6 +271,7 @@ CaseSetup set_up(const config::CaseFile& c) {
                              return std::vector<double>{f.front, f.column_height};
                            },
                            {}});
+  validate_set_up(c, s);
   return s;
 }
 

@@ -49,14 +49,16 @@ class SnapshotWriter {
   // stored in every snapshot file as dataset "/case" so each file is self-describing.
   SnapshotWriter(std::filesystem::path dir, std::string case_text, std::string basename = "particles");
 
-  // Writes dir/<basename>_NNNNNN.h5 (NNNNNN = count() before the call), closes it,
-  // then atomically replaces dir/<basename>.xdmf (temporary file + rename).
+  // Writes dir/<basename>_NNNNNN.h5 (NNNNNN = count() before the call), then replaces
+  // dir/<basename>.xdmf; each file is built in memory and put in place whole (temporary
+  // file + rename), so that a failure (a full disk) leaves neither a broken snapshot nor
+  // an index that lists one.
   // Datasets: /case, /position (N x 3, "m"), one per field and /id (uint32) if given, each with a
   // "unit" attribute, the N x 3 ones also with "components" (y = 0: the flow is in the x-z plane);
   // root attributes "time", "time_unit" ("s"), "step", "gravelsph_version", "gravelsph_commit" (when
   // the build knows it) and, if set, "kind_legend".
   // Throws std::invalid_argument for inconsistent input (sizes, names, time) and
-  // std::runtime_error naming the path when a file operation fails.
+  // std::runtime_error naming the path and the reason when a file operation fails.
   std::filesystem::path write(const Snapshot& s);
 
   // Continues the series that an interrupted run wrote to dir: keeps the first `count` snapshots of
