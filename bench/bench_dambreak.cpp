@@ -5,13 +5,16 @@
 // Each thread count is timed --repeat times on the same warmed-up state; the best is reported
 // (the machine is a shared virtual machine whose speed varies from second to second).
 //
-//   build/bench/bench_dambreak [--particles-per-a 220] [--steps 100] [--warmup 300] [--repeat 3]
+//   build/bench/bench_dambreak [--particles-per-a 220] [--steps 100] [--warmup 300] [--repeat 3] [--threads N]
+// (--threads N: that thread count alone; the last line, `bench_dambreak key=value ...`, is for
+// bench/run_benchmarks.sh).
 #include <omp.h>
 
 #include <chrono>
 #include <cstdio>
 #include <cstring>
 #include <string>
+#include <vector>
 
 #include "geometry/layouts.hpp"
 #include "sim/step_driver.hpp"
@@ -20,7 +23,7 @@
 namespace {
 
 struct Options {
-  int per_a = 220, steps = 100, warmup = 300, repeat = 3;
+  int per_a = 220, steps = 100, warmup = 300, repeat = 3, threads = 0;  // threads 0: 1, then 2
 };
 
 Options parse(int argc, char** argv) {
@@ -36,6 +39,8 @@ Options parse(int argc, char** argv) {
       o.warmup = v;
     else if (k == "--repeat")
       o.repeat = v;
+    else if (k == "--threads")
+      o.threads = v;
     else {
       std::fprintf(stderr, "unknown option %s\n", k.c_str());
       std::exit(2);
@@ -82,7 +87,7 @@ Result run(const Options& o, int threads) {
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (s >= best.seconds) continue;
     const std::size_t n = trial.particles.size();
-    const std::size_t bytes = n * (8 * sizeof(double) + sizeof(gs::Kind)) + trial.neighbours.bytes() + d2.bytes();
+    const std::size_t bytes = d2.bytes_per_particle(trial) * n;
     best = {static_cast<double>(n) * o.steps / s,
             s,
             d2.times(),
@@ -101,7 +106,8 @@ int main(int argc, char** argv) {
   std::printf("dam break, a/l0 = %d, h = 1.2 l0, cubic spline, %d warm-up steps, best of %d x %d timed steps\n",
               o.per_a, o.warmup, o.repeat, o.steps);
   double rate1 = 0.0;
-  for (int threads : {1, 2}) {
+  const std::vector<int> counts = o.threads > 0 ? std::vector<int>{o.threads} : std::vector<int>{1, 2};
+  for (int threads : counts) {
     const Result r = run(o, threads);
     if (threads == 1) rate1 = r.rate;
     std::printf("\n%d thread%s: %zu particles, %.3f s, %.3g M particle-steps/s", threads, threads > 1 ? "s" : "",
@@ -112,6 +118,7 @@ int main(int argc, char** argv) {
     for (std::size_t p = 0; p < gs::phase_names.size(); ++p)
       std::printf("  %-28s %6.1f %%\n", std::string(gs::phase_names[p]).c_str(),
                   100.0 * r.times.seconds(static_cast<gs::Phase>(p)) / r.seconds);
+    std::printf("bench_dambreak threads=%d particles=%zu rate=%.6g bytes=%zu\n", threads, r.particles, r.rate, r.bytes);
   }
   return 0;
 }

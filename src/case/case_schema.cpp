@@ -251,6 +251,15 @@ void numerics_section(config::Schema& s) {
   s.real("numerics.force_number", 0.25, "-", "coefficient of the body-force time-step limit",
          Range{}.above(0).at_most(1));
   s.real("numerics.max_time_step", 1.0, "s", "upper bound of the time step", Range{}.above(0));
+  s.real("numerics.max_steps", 1.0e8, "-",
+         "set-up refuses a run whose end time takes more steps than this at the first time step of the rule above "
+         "(the paper's B1-Q90 at l0 = 5 mm takes about 1.6e6 with WCSPH)",
+         Range{}.above(0));
+  s.real("numerics.max_energy_growth", 0.1, "-",
+         "in a closed tank (no open boundary, no periodic direction) the run stops as unstable once the fluid's "
+         "kinetic plus potential energy has risen above its start value by this fraction of the fluid's energy "
+         "above its lowest level at the start (viscosity only takes energy out); 0: not checked",
+         Range{}.at_least(0));
   s.real("numerics.neighbour_skin", 0.1, "-",
          "extra neighbour-search radius as a fraction of the support; the list is rebuilt once particles may have "
          "moved half of it",

@@ -249,11 +249,19 @@ CaseSetup set_up(const config::CaseFile& c) {
   s.scheme = scheme.make(c, layout.reference_speed);
   if (scheme.warn) scheme.warn(c, s.warnings);
   s.end_time = c.real("numerics.end_time");
+  s.cost = estimate_run_cost(*s.state, *s.scheme, layout.reference_speed, s.end_time);
+  if (!(s.cost.steps <= c.real("numerics.max_steps")))
+    throw config::CaseError({c.locate(
+        "numerics.end_time",
+        fmt::format("{:.6g} s takes about {:.3g} steps of {:.3g} s ({}), more than numerics.max_steps = {:.3g}: "
+                    "check the case's forces, viscosity and time-step limits (or raise numerics.max_steps)",
+                    s.end_time, s.cost.steps, s.cost.first_dt, s.cost.limit, c.real("numerics.max_steps")))});
   s.output.snapshot_interval = c.real("output.snapshot_interval");
   s.output.diagnostics_interval = c.real("output.diagnostics_interval");
   s.output.checkpoint_interval = c.real("output.checkpoint_interval");
   if (c.applies("numerics.max_density_variation"))
     s.stability.max_density_variation = c.real("numerics.max_density_variation");
+  s.stability.max_energy_growth = c.real("numerics.max_energy_growth");
   for (const auto& p : c.points("output.probes")) s.output.probes.push_back(p);
   s.output.case_text = c.resolved_toml();
 

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "case/run_cost.hpp"
 #include "closures/bed_closures.hpp"
 #include "config/case_file.hpp"
 #include "geometry/open_channel.hpp"
@@ -20,6 +21,7 @@ struct CaseSetup {
   std::vector<Observer> observers;
   double end_time = 0.0;
   double reference_speed = 0.0;
+  RunCost cost;  // at the start: particles, first time step, steps to the end time
   std::string description;
   std::vector<std::string> warnings;  // shown by `check` and logged by `run`
 };

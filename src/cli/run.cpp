@@ -4,6 +4,7 @@
 #include <omp.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
@@ -205,11 +206,54 @@ int run_writer(const RunArgs& a, const config::CaseFile& c, CaseSetup& s) {
 
 }  // namespace
 
+namespace {
+
+// Wall seconds per particle-step of the case on this machine, from steps run in memory: up to 30 steps
+// or 1.5 s of warm-up (the first steps build the neighbour list, allocate and touch the memory, and run
+// several times slower), then up to 30 steps or 2 s timed.
+double seconds_per_particle_step(CaseSetup& s, int* timed_steps) {
+  using clock = std::chrono::steady_clock;
+  auto since = [](clock::time_point t) { return std::chrono::duration<double>(clock::now() - t).count(); };
+  StepDriver driver(*s.scheme);
+  driver.initialise(*s.state);
+  const auto warm = clock::now();
+  for (int k = 0; k < 30 && since(warm) < 1.5 && s.state->time < s.end_time; ++k) driver.step(*s.state);
+  const auto t0 = clock::now();
+  double particle_steps = 0.0;
+  int steps = 0;
+  while (steps < 30 && since(t0) < 2.0 && s.state->time < s.end_time) {
+    driver.step(*s.state);
+    particle_steps += static_cast<double>(s.state->particles.size());
+    ++steps;
+  }
+  *timed_steps = steps;
+  return particle_steps > 0.0 ? since(t0) / particle_steps : 0.0;
+}
+
+std::string duration(double seconds) {
+  if (seconds < 120.0) return fmt::format("{:.0f} s", seconds);
+  if (seconds < 7200.0) return fmt::format("{:.0f} min", seconds / 60.0);
+  return fmt::format("{:.1f} h", seconds / 3600.0);
+}
+
+}  // namespace
+
 int check(const CaseArgs& a) {
   const auto c = config::CaseFile::load(a.file, case_schema(), a.overrides);
-  const auto s = set_up(c);
+  auto s = set_up(c);
   fmt::print("{}: valid. {}; {}; {}\n", a.file, s.description, particle_counts(s.state->particles),
              s.scheme->summary());
+  const RunCost cost = s.cost;
+  int timed = 0;
+  const double per_particle_step = seconds_per_particle_step(s, &timed);
+  const int threads = omp_get_max_threads();
+  fmt::print("cost: about {:.3g} steps of {:.3g} s to t = {:.6g} s ({}), {} particles", cost.steps, cost.first_dt,
+             s.end_time, cost.limit, cost.particles);
+  if (timed > 0)
+    fmt::print("; about {} on {} thread{} at the speed of {} step{} timed now (more on a busy machine)",
+               duration(per_particle_step * cost.steps * static_cast<double>(cost.particles)), threads,
+               threads == 1 ? "" : "s", timed, timed == 1 ? "" : "s");
+  fmt::print("\n");
   for (const auto& w : s.warnings) fmt::print("warning: {}\n", w);
   return exit_success;
 }

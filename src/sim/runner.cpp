@@ -94,13 +94,14 @@ RunSummary Runner::run(double end_time, bool progress_on_terminal) {
   driver_.initialise(state_);
   log_.line(scheme_.summary());
   // The domain that fluid must stay in is the set-up's, also when a checkpoint then replaces the state.
-  const StabilityGuard guard(state_, limits_);
+  StabilityGuard guard(state_, limits_);
   LoopState loop;
   if (!resume_from_.empty()) {
     const io::CheckpointReader r(resume_from_);
     load_state(r.section("state"), state_);
     driver_.load(r.section("scheme"));
     loop.load(r.section("runner"), driver_.times());
+    guard.set_first_dt(loop.first_dt);
     log_.line(fmt::format("resumed from t = {:.9g} s (step {})", state_.time, state_.step));
   }
   RunOutputs out(plan_, observers_, resume_from_.empty() ? std::nullopt : std::optional<OutputCounts>(loop.outputs));
@@ -158,9 +159,6 @@ RunSummary Runner::run(double end_time, bool progress_on_terminal) {
         "diagnosis{}",
         state_.step, state_.time, why, kept));
   };
-  // A time step this far below the first one means particles collapsed onto each other: the run can
-  // only crawl on, so it stops as if it had diverged.
-  constexpr double collapse_fraction = 1e-3;
   bool interrupted = false;
   const double eps = 1e-12 * std::max(1.0, end_time);
   while (state_.time < end_time - eps) {
@@ -177,12 +175,7 @@ RunSummary Runner::run(double end_time, bool progress_on_terminal) {
     loop.snapshot_is_current = false;
     if (const auto problem = guard.check(state_, info)) throw diverged(*problem);
     if (!info.finite) throw diverged("a particle's state is not finite");
-    if (loop.first_dt == 0.0) loop.first_dt = info.dt;
-    if (info.dt < collapse_fraction * loop.first_dt)
-      throw diverged(fmt::format(
-          "the time step fell to {:.3g} s, below {:g} of the first step's {:.3g} s (largest density variation "
-          "{:.3g} %)",
-          info.dt, collapse_fraction, loop.first_dt, 100.0 * info.max_density_variation));
+    loop.first_dt = guard.first_dt();
     if (state_.time >= loop.next_record - eps) {
       record();
       loop.next_record += plan_.diagnostics_interval;
@@ -219,10 +212,7 @@ RunSummary Runner::run(double end_time, bool progress_on_terminal) {
   sum.min_dt = loop.min_dt > loop.max_dt ? 0.0 : loop.min_dt;
   sum.max_dt = loop.max_dt;
   sum.max_density_variation = loop.max_density_variation;
-  const std::size_t particle_bytes =
-      state_.particles.size() * (8 * sizeof(double) + sizeof(Kind) + sizeof(std::uint32_t));
-  sum.bytes_per_particle =
-      sum.particles ? (particle_bytes + state_.neighbours.bytes() + driver_.bytes()) / sum.particles : 0;
+  sum.bytes_per_particle = driver_.bytes_per_particle(state_);
   return sum;
 }
 

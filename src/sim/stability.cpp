@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 namespace gs {
 
@@ -33,6 +34,27 @@ bool finite(const ParticleSet& ps, std::size_t i) {
          std::isfinite(ps.rho[i]) && std::isfinite(ps.p[i]);
 }
 
+// The fluid particle of largest speed (the first of them), or n when there is no fluid.
+std::size_t fastest_fluid(const ParticleSet& ps) {
+  std::size_t best = ps.size();
+  double best2 = -1.0;
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    if (ps.kind[i] != Kind::Fluid) continue;
+    const double s2 = ps.u[i] * ps.u[i] + ps.w[i] * ps.w[i];
+    if (s2 > best2) {
+      best2 = s2;
+      best = i;
+    }
+  }
+  return best;
+}
+
+std::string fastest(const ParticleSet& ps) {
+  const std::size_t i = fastest_fluid(ps);
+  if (i == ps.size()) return "no fluid particle is left";
+  return fmt::format("the fastest is {}, at {:.4g} m/s", particle(ps, i), std::hypot(ps.u[i], ps.w[i]));
+}
+
 std::string non_finite(const ParticleSet& ps, std::size_t i) {
   std::string quantity;
   if (!std::isfinite(ps.x[i]) || !std::isfinite(ps.z[i]))
@@ -47,6 +69,15 @@ std::string non_finite(const ParticleSet& ps, std::size_t i) {
 }
 
 }  // namespace
+
+double mechanical_energy(const SimState& s) {
+  const auto& ps = s.particles;
+  double e = 0.0;
+  for (std::size_t i = 0; i < ps.size(); ++i)
+    if (ps.kind[i] == Kind::Fluid)
+      e += ps.m[i] * (0.5 * (ps.u[i] * ps.u[i] + ps.w[i] * ps.w[i]) - (s.fluid.gx * ps.x[i] + s.fluid.gz * ps.z[i]));
+  return e;
+}
 
 StabilityGuard::StabilityGuard(const SimState& set_up, StabilityLimits limits) : limits_(limits) {
   const auto& ps = set_up.particles;
@@ -68,9 +99,21 @@ StabilityGuard::StabilityGuard(const SimState& set_up, StabilityLimits limits) :
     z_lo_ = -unbounded;
     z_hi_ = unbounded;
   }
+  std::vector<OpenBoundary> open;
+  set_up.fixes.open_boundaries(set_up, open);
+  closed_ = open.empty() && !set_up.domain.periodic_x && !set_up.domain.periodic_z;
+  if (!closed_ || limits_.max_energy_growth <= 0.0) return;
+  start_energy_ = mechanical_energy(set_up);
+  double lowest = unbounded;
+  for (std::size_t i = 0; i < ps.size(); ++i)
+    if (ps.kind[i] == Kind::Fluid) lowest = std::min(lowest, ps.z[i]);
+  const double g = set_up.fluid.g_magnitude();
+  for (std::size_t i = 0; i < ps.size(); ++i)
+    if (ps.kind[i] == Kind::Fluid)
+      energy_scale_ += ps.m[i] * (0.5 * (ps.u[i] * ps.u[i] + ps.w[i] * ps.w[i]) + g * (ps.z[i] - lowest));
 }
 
-std::optional<std::string> StabilityGuard::check(const SimState& state, const StepInfo& info) const {
+std::optional<std::string> StabilityGuard::check(const SimState& state, const StepInfo& info) {
   if (!std::isfinite(info.dt)) return fmt::format("the time step is not finite (dt = {})", info.dt);
   const auto& ps = state.particles;
   const std::size_t n = ps.size();
@@ -101,6 +144,20 @@ std::optional<std::string> StabilityGuard::check(const SimState& state, const St
     return fmt::format(
         "{} has a density variation |rho/rho0 - 1| = {:.3g}, above numerics.max_density_variation = {:g}",
         particle(ps, first_dense), std::abs(ps.rho[first_dense] / rho0 - 1.0), limit);
+  if (closed_ && limits_.max_energy_growth > 0.0 && energy_scale_ > 0.0) {
+    const double rise = mechanical_energy(state) - start_energy_;
+    if (!(rise <= limits_.max_energy_growth * energy_scale_))
+      return fmt::format(
+          "the mechanical energy of the closed tank rose by {:.3g} J/m, {:.3g} of the fluid's energy above its lowest "
+          "level at the start ({:.4g} J/m; numerics.max_energy_growth = {:g}); {}",
+          rise, rise / energy_scale_, energy_scale_, limits_.max_energy_growth, fastest(ps));
+  }
+  if (first_dt_ == 0.0) first_dt_ = info.dt;
+  if (info.dt < limits_.min_time_step_fraction * first_dt_)
+    return fmt::format(
+        "the time step fell to {:.3g} s, below {:g} of the first step's {:.3g} s (largest density variation {:.3g} "
+        "%); {}",
+        info.dt, limits_.min_time_step_fraction, first_dt_, 100.0 * info.max_density_variation, fastest(ps));
   return std::nullopt;
 }
 

@@ -77,6 +77,13 @@ StepInfo StepDriver::step(SimState& state) {
   return info;
 }
 
+std::size_t StepDriver::bytes_per_particle(const SimState& state) const {
+  const std::size_t n = state.particles.size();
+  if (n == 0) return 0;
+  const std::size_t particles = n * (8 * sizeof(double) + sizeof(Kind) + sizeof(std::uint32_t));
+  return (particles + state.neighbours.bytes() + bytes()) / n;
+}
+
 void StepDriver::snapshot_fields(const SimState& state, std::vector<io::ScalarField>& fields) {
   if (state.turbulence) ctx_.stress.add_snapshot_field(state.particles.size(), fields);
   scheme_.snapshot_fields(state, fields);

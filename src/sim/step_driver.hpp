@@ -47,6 +47,9 @@ class StepDriver {
   // The turbulent stress (with a closure) and the scheme's own fields.
   void snapshot_fields(const SimState& state, std::vector<io::ScalarField>& fields);
   [[nodiscard]] std::size_t bytes() const { return ctx_.bytes() + scheme_.bytes(); }
+  // The memory of a run per particle: the particle arrays, the neighbour list, the driver's and the
+  // scheme's arrays.
+  [[nodiscard]] std::size_t bytes_per_particle(const SimState& state) const;
   // The turbulent stress of the last sweep and what the scheme carries over, in one section.
   void save(io::CheckpointWriter& w) const;
   void load(const io::CheckpointReader& r);
