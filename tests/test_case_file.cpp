@@ -82,6 +82,18 @@ TEST(CaseFile, UnknownSectionListsSections) {
   EXPECT_EQ(d.message, "unknown section; did you mean [numerics]? sections: 'geometry', 'numerics', 'output'");
 }
 
+// The section of a scheme this build leaves out is passed over unread: the same case file serves a build
+// with and without it, and a key there, whatever its value, neither errs nor reaches the case.
+TEST(CaseFile, AnAbsentSectionIsPassedOverUnread) {
+  Schema s = test_schema();
+  s.absent_section("isph");
+  const CaseFile c =
+      CaseFile::parse(kValidCase + "[isph]\nmesh_headroom = 0.25\nanything = \"at all\"\n", "case.toml", s, {});
+  EXPECT_EQ(c.real("geometry.column_height"), 0.5);
+  EXPECT_EQ(c.resolved_toml().find("isph"), std::string::npos);
+  EXPECT_THROW(s.absent_section("geometry"), std::logic_error) << "a section the build has is not absent";
+}
+
 TEST(CaseFile, KeyOutsideSectionIsAnError) {
   const auto d = single_error_of("cfl = 0.1\n" + kValidCase);
   EXPECT_EQ(d.line, 1);

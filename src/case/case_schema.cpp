@@ -311,6 +311,7 @@ config::Schema make_schema() {
   fluid_section(s);
   numerics_section(s);
   for (const SchemeStyle& style : scheme_styles()) style.add_options(s);
+  for (const std::string& section : absent_scheme_sections()) s.absent_section(section);
   output_section(s);
   analysis_section(s);
   return s;

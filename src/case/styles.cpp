@@ -31,6 +31,15 @@ const std::vector<FixStyle>& fix_styles() {
   return styles;
 }
 
+const std::vector<std::string>& absent_scheme_sections() {
+#ifdef GRAVELSPH_WITH_ISPH
+  static const std::vector<std::string> absent;
+#else
+  static const std::vector<std::string> absent{"isph"};
+#endif
+  return absent;
+}
+
 const SchemeStyle& scheme_style(std::string_view name) {
   for (const SchemeStyle& s : scheme_styles())
     if (s.name == name) return s;

@@ -370,6 +370,8 @@ void Loader::read_top_level(const toml::key& key, const toml::node& node) {
         diagnostic_at(file_, key.source(), section, "arrays of tables are not supported; sections are one level deep"));
   } else if (!node.is_table()) {
     diags.push_back(diagnostic_at(file_, key.source(), section, top_level_message(section)));
+  } else if (schema_.is_absent_section(section)) {
+    return;  // the section of a part this build leaves out
   } else if (!schema_.has_section(section)) {
     diags.push_back(diagnostic_at(file_, key.source(), section, unknown_section_message(section)));
   } else {

@@ -217,6 +217,13 @@ const ParamSpec* Schema::find(std::string_view key) const {
 
 bool Schema::has_section(std::string_view section) const { return contains(sections_, section); }
 
+void Schema::absent_section(std::string section) {
+  if (has_section(section)) throw std::logic_error(fmt::format("schema section '{}' is not absent", section));
+  absent_sections_.push_back(std::move(section));
+}
+
+bool Schema::is_absent_section(std::string_view section) const { return contains(absent_sections_, section); }
+
 void Schema::verify() const {
   for (std::size_t i = 0; i < params_.size(); ++i) {
     const ParamSpec& p = params_[i];

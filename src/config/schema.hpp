@@ -94,6 +94,10 @@ class Schema {
                         Range r = {});
 
   void section_doc(std::string section, std::string doc);  // paragraph shown above the section's table
+  // A section of a part this build leaves out (a scheme not compiled in): a case file may hold it, and
+  // its keys are passed over unread, so that the same case files serve every build.
+  void absent_section(std::string section);
+  bool is_absent_section(std::string_view section) const;
 
   const ParamSpec* find(std::string_view key) const;
   const std::deque<ParamSpec>& params() const { return params_; }         // in declaration order
@@ -115,7 +119,7 @@ class Schema {
 
   std::deque<ParamSpec> params_;  // deque: references survive push_back
   std::map<std::string, std::size_t, std::less<>> index_;
-  std::vector<std::string> sections_;
+  std::vector<std::string> sections_, absent_sections_;
   std::map<std::string, std::string, std::less<>> section_docs_;
 };
 

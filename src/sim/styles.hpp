@@ -52,6 +52,9 @@ struct FixStyle {
 // The styles this program was built with (src/case/styles.cpp), in the order they are listed.
 const std::vector<SchemeStyle>& scheme_styles();
 const std::vector<FixStyle>& fix_styles();
+// The sections of the schemes this build leaves out (GRAVELSPH_WITH_ISPH=OFF: "isph"), which case files
+// may hold all the same.
+const std::vector<std::string>& absent_scheme_sections();
 // The style of numerics.scheme = name (std::invalid_argument for an unknown name).
 const SchemeStyle& scheme_style(std::string_view name);
 
