@@ -49,13 +49,13 @@ void add_options(config::Schema& s) {
       .when("isph.pressure_equation", particle);
   s.boolean("isph.ppe_linear_correction", true,
             "make the particle PPE's Laplacian exact for linear fields, lap(p) - grad p . sum_b V_b k_ab r_ba with "
-            "the corrected gradient (zero in a full lattice; near the free surface it removes the +6 % error of "
-            "the second row that lifts the surface)")
+            "the corrected gradient (zero in a full lattice; near the free surface it removes the error of the "
+            "second row, whose support is cut, that lifts the surface; docs/model-choices.md)")
       .when("isph.pressure_equation", particle);
   s.real("isph.ppe_divergence_feedback", 0.1, "-",
          "fraction beta of the divergence of u^n in the particle PPE's source, D(u* - (1 - beta) u^n): 1 is the "
-         "textbook D(u*), which fed the correction's residual divergence back and sent the dam break apart at "
-         "t = 0.09 s; 0 removes only what this step's forces add",
+         "textbook D(u*), which feeds the correction's residual divergence back every step and sends the dam "
+         "break apart (docs/model-choices.md); 0 removes only what this step's forces add",
          Range{}.at_least(0).at_most(1))
       .when("isph.pressure_equation", particle);
   s.real("isph.ppe_wall_stop_distance", 0.5, "l0",

@@ -86,12 +86,8 @@ TEST(GradientOptions, IsphKernelCorrectionIsOffByDefaultAndReachesTheRun) {
 }
 
 // Still water for 1 s with both options on stays as near hydrostatic as with Eq. (2)'s symmetric pressure
-// term. Measured: a time-mean RMS deviation over 0.25-1 s of 1.11 % symmetric, 0.91 % with both options and
-// 1.11 % with the viscous correction alone; largest speeds 0.0034, 0.0041 and 0.0034 m/s. The bounds (1.2 and
-// 1.05 times the symmetric deviation, twice its largest speed) leave room for thread order and compilers; the
-// consistent form without its blend into Eq. (2) diverged within 0.02 s, and with a switch instead of the blend
-// it reached 0.015 m/s. Beyond 1 s the kinetic energy keeps growing (docs/model-choices.md), which this does
-// not test.
+// term. The bounds (1.2 and 1.05 times the symmetric deviation, twice its largest speed) leave room for thread
+// order and compilers; the figures, and those of longer runs, are in docs/verification.md, "Still water".
 TEST(GradientOptions, StillWaterWithTheCorrectedGradientsStaysNearHydrostaticForOneSecond) {
   const Calm symmetric = still_water({});
   const Calm corrected =

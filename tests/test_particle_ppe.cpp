@@ -136,8 +136,8 @@ TEST(ParticlePpe, LaplaciansOfSmoothFieldAgainstAnalytic) {
         "Laplacian of a smooth field, jitter %.1f l0: RMS error standard %.3e, higher-order %.3e; corrected "
         "for linear fields: standard %.3e, higher-order %.3e\n",
         jitter, standard, higher, standard_lin, higher_lin);
-    // Measured: on the lattice the standard form is the closer (2.5 % against 3.5 %); on disordered
-    // particles both lose consistency, the higher-order one less (33 % against 48 %, 58 % against 96 %).
+    // On the lattice the standard form is the closer; on disordered particles both lose consistency,
+    // the higher-order one less (the figures: docs/verification.md).
     if (jitter == 0.0) {
       EXPECT_LT(standard, higher);
       EXPECT_LT(higher, 0.05);
@@ -215,7 +215,7 @@ TEST(ParticlePpe, TankAtRestGivesHydrostaticPressureInOneSolve) {
   EXPECT_NEAR(zs, top, 1e-9);  // the top row, and only it, is the surface
   EXPECT_LT(report.residual, 1e-9);
   // Exact with the Laplacian corrected for linear fields (the default); without it the second row is
-  // 6 % high (RMS 0.30 %, worst 3.1 %), which lifts the surface in a run.
+  // high, which lifts the surface in a run.
   EXPECT_LT(rms, 1e-9);
   EXPECT_LT(worst, 1e-9);
   gs::isph::PpeOptions plain;

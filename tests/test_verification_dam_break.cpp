@@ -1,8 +1,8 @@
 // 2D dam break of a column a wide and 2a high (cases/dam_break.toml at a/l0 = 20) against
 // Martin & Moyce (1952), Tables 2 and 6, with both pressure schemes.
 //
-// The SPH surge front leads the experiment: by up to 20 % around T = 1.2 and by 6 to 11 % for
-// T > 2, whatever the kernel, h/l0, c0 or viscosity (docs/verification.md lists the runs). Other
+// The SPH surge front leads the experiment, by more before T = 2 than after, whatever the kernel,
+// h/l0, c0 or viscosity (docs/verification.md lists the runs). Other
 // numerical models lead Martin & Moyce the same way. The front is therefore held to 20 % over the
 // whole table and to 10 % once the surge is established (T >= 2.3). The residual column height
 // follows the experiment within a few per cent while the column drains (tau <= 2.45).
@@ -129,9 +129,9 @@ TEST(VerificationDamBreak, FluidMassConservedToRoundOff) {
 
 TEST(VerificationDamBreak, NoFluidParticleLeavesTheTank) { EXPECT_EQ(wcsph().escaped, 0u); }
 
-// The incompressible scheme on the same dam break. Its front leads Martin & Moyce by 1 to 2 % more
-// than WCSPH's (up to 10.9 % after T = 2.3 here; at a/l0 = 40 WCSPH's too exceeds 10 %, with 10.9 %
-// at T = 3.33): it is held to 12 % there (docs/verification.md).
+// The incompressible scheme on the same dam break. Its front leads Martin & Moyce a little more than
+// WCSPH's, and after T = 2.3 both exceed 10 % at a/l0 = 40: it is held to 12 % there
+// (docs/verification.md).
 TEST(VerificationIsphDamBreak, SurgeFrontFollowsMartinMoyce) {
   const FrontErrors e = front_errors(isph(), "isph");
   EXPECT_LT(e.early, 0.20);
@@ -144,8 +144,8 @@ TEST(VerificationIsphDamBreak, NoFluidParticleLeavesTheTank) { EXPECT_EQ(isph().
 
 // The incompressible scheme with the particle pressure equation (isph.pressure_equation = "particle")
 // and its error-compensating source (isph.error_compensation = true), held to the mesh PPE's
-// tolerances. With the defaults (no compensation) the front meets them too (16.6 % early, 10.4 % from
-// T = 2.3) but the column drains too fast from tau = 1.5, -14.1 % at tau = 2.45 (docs/verification.md).
+// tolerances. With the defaults (no compensation) the front meets them too, but the column drains too
+// fast from tau = 1.5 (docs/verification.md).
 TEST(VerificationIsphParticlePpeDamBreak, SurgeFrontFollowsMartinMoyce) {
   const FrontErrors e = front_errors(isph_particle_ppe(), "isph particle PPE");
   EXPECT_LT(e.early, 0.20);

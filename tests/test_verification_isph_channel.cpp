@@ -1,7 +1,7 @@
 // The uniform porous channel over bed B1 (cases/b1_q90_uniform.toml at l0 = 7.5 mm, periodic in x)
 // with the incompressible scheme: once steady, the time-averaged velocity profile and the free-flow
-// total shear stress against the column model, which solves the same closures' steady balance
-// (closures issue item 5b, ISPH issue item 4d). The mesh equation starts from rest; the particle
+// total shear stress against the column model, which solves the same closures' steady balance. The
+// figures are in docs/verification.md, "Uniform channel over bed B1". The mesh equation starts from rest; the particle
 // equation with optimised shifting starts from the column model's profile, which takes it to
 // its steady state in a third of the time.
 #include <gtest/gtest.h>
@@ -76,20 +76,19 @@ const ChannelRun& particle_channel() {
 
 }  // namespace
 
-// Measured 4.66 % (10 mm: 5.4 %, 5 mm: see docs/verification.md).
 TEST(VerificationIsphChannel, VelocityProfileFollowsTheColumnModel) {
   ASSERT_GT(channel().profile.samples, 50);
   EXPECT_LT(channel().comparison.rms_u, 0.05);
 }
 
-// Measured RMS 3.3 %, largest 7.4 % (just above the crest).
+// The largest deviation lies just above the crest.
 TEST(VerificationIsphChannel, TotalShearStressFollowsTheSlopeInTheFreeFlow) {
   EXPECT_LT(channel().comparison.stress_rms, 0.05);
   EXPECT_LT(channel().comparison.stress_max, 0.08);
 }
 
 // Without shifting the particle equation's channel collapses after about 7 s (docs/model-choices.md).
-// Measured u 1.99 %, stress within 4.7 % (RMS 3.2 %); the mesh equation's bounds are 5 % and 8 %.
+// It follows the column model closer than the mesh equation at this spacing, hence tighter bounds.
 TEST(VerificationParticlePpeChannel, WithOptimisedShiftingItFollowsTheColumnModel) {
   ASSERT_GT(particle_channel().profile.samples, 50);
   EXPECT_LT(particle_channel().comparison.rms_u, 0.035);

@@ -113,7 +113,7 @@ TEST(VerificationIsphStillWater, WaterLevelStaysConstant) {
 // operators) for 10 s (1,150 steps). Its free surface is the top row of particles (p = 0 there), l0/2
 // below the mean level that d is measured from above, so the pressure is rho g (d - l0/2): the figures
 // against rho g d carry that offset, and those against rho g (z_s - z), z_s the surface particles'
-// level, show the solve itself. The mesh PPE's RMS figure is 0.026 % (docs/verification.md).
+// level, show the solve itself (the mesh PPE's figures: docs/verification.md).
 namespace {
 
 struct SurfaceFigures {
@@ -167,7 +167,7 @@ TEST(VerificationIsphParticlePpeStillWater, PressureIsHydrostaticAtEveryParticle
   std::printf(
       "particle PPE, still water after %llu steps: RMS of p - rho g (z_s - z) over rho g z_s %.2e (worst over the "
       "run %.2e), largest |p / (rho g (z_s - z)) - 1| below l0/2 %.2e; against rho g d from the mean level: RMS "
-      "%.3f %% (mesh PPE: 0.026 %%), largest below one spacing %.1f %% at d = %.3f m; largest kinetic energy %.2e J/m\n",
+      "%.3f %%, largest below one spacing %.1f %% at d = %.3f m; largest kinetic energy %.2e J/m\n",
       static_cast<unsigned long long>(r.tank.steps), r.surface.rms, r.worst_surface_rms, r.surface.worst,
       100 * r.tank.end.rms, 100 * r.tank.end.worst, r.tank.end.worst_depth, r.max_kinetic);
   EXPECT_GE(r.tank.steps, 1000u);

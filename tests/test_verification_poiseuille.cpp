@@ -2,9 +2,8 @@
 // the SPH velocity profile against the series solution during start-up and at steady state.
 //
 // On a lattice, the SPH viscous operator has a consistency error that depends on h/l0 and not on
-// l0 (measured at steady state, L/l0 = 40: 2.2 % at h = 1.2 l0, 0.6 % at 1.3 l0, 1.6 % at 1.5 l0; the
-// Wendland C2 kernel 5.0 % at 1.2 l0). The 2 % check therefore runs at h = 1.3 l0; the paper's
-// h = 1.2 l0 is checked against the 3 % that its lattice error allows.
+// l0 (docs/verification.md, "Plane Poiseuille flow"), smallest near h = 1.3 l0. The 2 % check therefore
+// runs at h = 1.3 l0; the paper's h = 1.2 l0 is checked against the 3 % that its lattice error allows.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -3,8 +3,8 @@
 // semi-implicit drag must reach although its relaxation time 1/K ~ 0.2 s spans only ~15 steps here.
 // The paper's weakly compressible scheme, and the incompressible one with its particle pressure
 // equation, whose operator div(phi / (1 + dt K) grad p) carries the drag. Its time step is
-// capped at 0.01 s (dt K ~ 0.05), as the first-order drag would otherwise lag the start-up (by 11 % at
-// the force limit's dt ~ 0.1 s).
+// capped at 0.01 s (dt K ~ 0.05), as the first-order drag would otherwise lag the start-up at the force
+// limit's dt ~ 0.1 s.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -38,8 +38,8 @@ double period_error(const gs::StandingWaveFit& f) {
 
 }  // namespace
 
-// Measured at l0 = 20 mm: ISPH -1.9 %, about the -1 % of the tank that the fluid fills, 0.98 m long
-// (half a spacing clear of each wall's particles), with the rest from the coarse surface.
+// ISPH's period is about that of the tank the fluid fills, half a spacing clear of each wall's
+// particles, with the rest from the coarse surface (docs/verification.md, "Standing wave").
 TEST(VerificationStandingWaveIsph, PeriodFollowsLinearTheory) {
   const auto f = run("isph");
   ASSERT_GE(f.crossings, 5);
@@ -47,8 +47,8 @@ TEST(VerificationStandingWaveIsph, PeriodFollowsLinearTheory) {
   EXPECT_GT(f.amplitude_rate, 0.0);
 }
 
-// Measured: WCSPH -6.7 % at l0 = 20 mm and -4.8 % at 10 mm (3.2 min on one core), converging slowly from
-// below; 8 % leaves room for the coarse run and fails a scheme that loses the mode.
+// WCSPH's wave is fast at this coarse spacing and converges slowly from below (docs/verification.md);
+// 8 % leaves room for the coarse run and fails a scheme that loses the mode.
 TEST(VerificationStandingWaveWcsph, PeriodFollowsLinearTheory) {
   const auto f = run("wcsph");
   ASSERT_GE(f.crossings, 5);

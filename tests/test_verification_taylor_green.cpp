@@ -6,8 +6,8 @@
 // The amplitude is the least-squares projection of the particle velocities on the mode, robust
 // against single particles; the pressure error is the RMS of (p - mean) - (p_exact - mean) over its
 // amplitude. The case shifts the particles (Fickian shifting, fixes/particle_shifting.hpp): without it
-// the decay is faster than the analytic one by an error that grows with the number of steps (-14 % at
-// t = 1, docs/verification.md).
+// the decay is faster than the analytic one by an error that grows with the number of steps
+// (docs/verification.md, "Taylor-Green vortex").
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -61,8 +61,7 @@ const std::vector<Sample>& history() {
 
 }  // namespace
 
-// The criterion: within 5 % of exp(-8 pi^2 t / Re) up to t = 1. Measured -2.0 % at t = 0.2 and
-// -3.2 % at t = 1 (l0 = 0.02; within 0.2 % at 0.01; without shifting -14 % at t = 1).
+// Within 5 % of exp(-8 pi^2 t / Re) up to t = 1.
 TEST(VerificationTaylorGreen, VelocityDecaysAtTheViscousRate) {
   const auto& h = history();
   ASSERT_GT(h.back().t, 0.99);
@@ -72,8 +71,8 @@ TEST(VerificationTaylorGreen, VelocityDecaysAtTheViscousRate) {
   }
 }
 
-// Measured 5 % at t = 0.05, 20 to 29 % from t = 0.1 to 0.3 while shifting breaks up the initial
-// lattice, which the vortex's strain stretches, then 6 to 7 % from t = 0.4 to 1.
+// The error is largest while shifting breaks up the initial lattice, which the vortex's strain
+// stretches (before t = 0.38), and far smaller after.
 TEST(VerificationTaylorGreen, PressureHasTheAnalyticShape) {
   for (const Sample& s : history()) {
     if (s.t > 0.0) {

@@ -36,8 +36,8 @@ void add_options(config::Schema& s) {
            "Taylor-series-consistent -(1/rho_a) sum_b V_b (P_b - P_a) L_a grad_a W_ab with the kernel correction "
            "L_a of numerics.kernel_gradient_correction, exact for linear P, not momentum-conserving, no skeleton "
            "share (bed.skeleton_pressure_force does not apply), blended into Eq. (2) where the support is truncated or "
-           "disordered; still water gains kinetic energy after 1 s without particle shifting; not in the paper "
-           "(docs/model-choices.md)");
+           "disordered; noisier than the symmetric form in still water (docs/verification.md, \"Still water\"); not "
+           "in the paper (docs/model-choices.md)");
   s.real("wcsph.pressure_gradient_max_truncation", 0.01, "-",
          "with pressure_gradient = \"corrected\", each share of particle a is (1 - w) Eq. (2) + w the consistent "
          "form with w = max(0, 1 - h_a |sum_b V_b grad_a W_ab| / this): h |sum_b V_b grad W| is 0 inside a regular "

@@ -1,6 +1,6 @@
 #pragma once
-// Time-averaged layer profiles of a uniform channel, periodic in x (the check of the closures issue,
-// as scripts/compare_column.py does it from snapshots): fluid particles are binned into horizontal
+// Time-averaged layer profiles of a uniform channel, periodic in x (the comparison with the column model,
+// as scripts/compare_column.py makes it from snapshots): fluid particles are binned into horizontal
 // layers and averaged over the samples added:
 //   u: the streamwise velocity;
 //   resolved: -rho <u~ w~>, u~ and w~ the deviations from the layer's time-averaged velocity;
