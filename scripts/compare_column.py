@@ -118,7 +118,8 @@ def main():
     p = channel_profiles(a.run, a.t0, a.bin)
     col = gravelsph.read_csv(a.column)
     c = compare(p, col)
-    print(f"{p['snapshots']} snapshots from t = {p['t0']:.2f} s; water surface at {p['z_ws']:.4f} m")
+    print(f"{p['snapshots']} snapshot{'' if p['snapshots'] == 1 else 's'} from t = {p['t0']:.2f} s; "
+          f"water surface at {p['z_ws']:.4f} m")
     print(f"RMS of (u_SPH - u_column) over the depth: {100 * c['rms_u']:.2f} % of the surface velocity "
           f"{c['surface']:.4f} m/s")
     if not p["has_modelled"]:
@@ -126,7 +127,8 @@ def main():
     print(f"total shear stress in the free flow against rho g S0 (z_ws - z): largest deviation "
           f"{100 * c['stress_max']:.1f} %, RMS {100 * c['stress_rms']:.1f} % of rho g S0 (z_ws - z_c)")
     with open(a.run / "profiles.csv", "w") as f:
-        f.write(f"# {a.run}: {p['snapshots']} snapshots from t = {p['t0']:.3f} s, layers of {p['bin']} m\n")
+        f.write(f"# {a.run}: {p['snapshots']} snapshot{'' if p['snapshots'] == 1 else 's'} from t = {p['t0']:.3f} s, "
+                f"layers of {p['bin']} m\n")
         f.write("z [m],u [m/s],u_column [m/s],resolved_stress [Pa],modelled_stress [Pa],total_stress [Pa],"
                 "rho_g_S0_depth [Pa],particles_per_snapshot\n")
         for row in zip(p["z"], p["u"], c["u_col"], p["resolved"], p["modelled"], c["total"], c["expected"],

@@ -160,7 +160,8 @@ def main():
     rows = read_table(study / "table.csv")
     title = args.title or study.name
     lines = [f"# Study {title}", "",
-             f"{len(rows)} variants; {sum(r['status'] == 'finished' for r in rows)} finished. Each variant's run "
+             f"{len(rows)} variant{'' if len(rows) == 1 else 's'}; {sum(r['status'] == 'finished' for r in rows)} "
+             "finished. Each variant's run "
              "folder is `<variant>/` beside this report and its run's output `logs/<variant>.log`. Noise figures, "
              "RMSE and fits come from `gravelsph analyse` (open channel: `analysis/summary.toml`, Sections 5.1, "
              "5.3-5.5); the standing wave's period and energy decay rates from its own analysis, against linear "

@@ -10,6 +10,7 @@
 #include "cli/exit_codes.hpp"
 #include "column/column_model.hpp"
 #include "config/case_file.hpp"
+#include "io/counted.hpp"
 #include "io/csv_writer.hpp"
 
 namespace gs::cli {
@@ -32,8 +33,9 @@ int column(const CaseArgs& a, double discharge, const std::string& out, int cell
   const double u_star = std::sqrt(in.force * (p.z_ws - bed.z_c()));
   fmt::print(stderr,
              "column model: z_b = {:.4f} m, z_ws = {:.4f} m, q = {:.5f} m^2/s (Q = {:.2f} l/s over 0.9 m), "
-             "surface velocity {:.4f} m/s, u* = {:.4f} m/s, {} cells, {} iterations\n",
-             bed.z_b, p.z_ws, p.discharge, 1000 * 0.9 * p.discharge, p.u.back(), u_star, p.z.size(), p.iterations);
+             "surface velocity {:.4f} m/s, u* = {:.4f} m/s, {}, {}\n",
+             bed.z_b, p.z_ws, p.discharge, 1000 * 0.9 * p.discharge, p.u.back(), u_star, io::counted(p.z.size(), "cell"),
+             io::counted(p.iterations, "iteration"));
   std::cout << file.string() << std::endl;
   return exit_success;
 }

@@ -16,6 +16,7 @@
 #include "cli/exit_codes.hpp"
 #include "config/case_file.hpp"
 #include "io/checkpoint.hpp"
+#include "io/counted.hpp"
 #include "io/output_file.hpp"
 #include "io/run_folder.hpp"
 #include "sim/styles.hpp"
@@ -27,7 +28,8 @@ namespace {
 namespace fs = std::filesystem;
 
 std::string particle_counts(const ParticleSet& ps) {
-  return fmt::format("{} particles ({} fluid, {} wall)", ps.size(), ps.count(Kind::Fluid), ps.count(Kind::Wall));
+  return fmt::format("{} ({} fluid, {} wall)", io::counted(ps.size(), "particle"), ps.count(Kind::Fluid),
+                     ps.count(Kind::Wall));
 }
 
 // A TOML basic string: quotes, backslashes and line breaks escaped.
@@ -142,9 +144,9 @@ int run_writer(const RunArgs& a, const config::CaseFile& c, CaseSetup& s) {
   else
     log.line(fmt::format("{}: resuming {} ({})", version_text(), dir.string(), c.string("case.name")));
   log.line(fmt::format("{}; {}", s.description, particle_counts(s.state->particles)));
-  log.line(fmt::format("l0 = {:.4g} m, h = {:.4g} m, end time {:.4g} s, {} thread{}, output to {}",
-                       s.state->discretisation.l0, s.state->discretisation.h, s.end_time, nthreads,
-                       nthreads == 1 ? "" : "s", dir.string()));
+  log.line(fmt::format("l0 = {:.4g} m, h = {:.4g} m, end time {:.4g} s, {}, output to {}",
+                       s.state->discretisation.l0, s.state->discretisation.h, s.end_time,
+                       io::counted(nthreads, "thread"), dir.string()));
   for (const auto& w : s.warnings) log.line("warning: " + w);
   if (!a.resume.empty()) set_aside_rejected(dir, point, log);
   s.output.dir = dir;

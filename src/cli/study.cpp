@@ -19,6 +19,7 @@
 #include "cli/exit_codes.hpp"
 #include "cli/script_path.hpp"
 #include "config/case_file.hpp"
+#include "io/counted.hpp"
 #include "study/launcher.hpp"
 #include "study/run_status.hpp"
 #include "study/study_file.hpp"
@@ -147,8 +148,8 @@ int study(const StudyOptions& o) {
     if (!selected(v)) continue;
     if (auto job = run_job(v, threads, st.before, dir)) to_run.push_back(std::move(*job));
   }
-  say(s.name, fmt::format("{} variants, {} to run, {} at once with {} thread{} each, in {}", s.variants.size(),
-                          to_run.size(), jobs, threads, threads == 1 ? "" : "s", dir.string()));
+  say(s.name, fmt::format("{}, {} to run, {} at once with {} each, in {}", io::counted(s.variants.size(), "variant"),
+                          to_run.size(), jobs, io::counted(threads, "thread"), dir.string()));
   for (const auto& v : s.variants)
     if (!selected(v))
       say(s.name, fmt::format("{}: {}, not selected by --only", v.name, state[v.name].status));

@@ -10,6 +10,7 @@
 #include <stdexcept>
 #include <system_error>
 
+#include "io/counted.hpp"
 #include "io/hdf5_read.hpp"
 #include "io/manifest.hpp"
 #include "io/output_file.hpp"
@@ -207,8 +208,8 @@ std::vector<T> read_values(const CheckpointFile& f, const std::string& name, hid
                                          rank == 0 ? "a single value" : "an array"));
   const h5::Id type = h5::own(H5Dget_type(dataset.get()), H5Tclose, f.path, what);
   if (H5Tget_size(type.get()) != sizeof(T))
-    throw std::runtime_error(fmt::format("{}: checkpoint entry '{}' holds values of {} bytes, not {}",
-                                         f.path.string(), name, H5Tget_size(type.get()), sizeof(T)));
+    throw std::runtime_error(fmt::format("{}: checkpoint entry '{}' holds values of {}, not {}", f.path.string(),
+                                         name, counted(H5Tget_size(type.get()), "byte"), sizeof(T)));
   const hssize_t n = H5Sget_simple_extent_npoints(space.get());
   if (n < 0) h5::fail(f.path, what);
   std::vector<T> values(static_cast<std::size_t>(n));
@@ -275,8 +276,8 @@ void verify_checkpoint(const std::filesystem::path& file) {
   const std::vector<std::string> names = dataset_names(*f);
   const std::uint64_t entries = read_values<std::uint64_t>(*f, "entries", H5T_NATIVE_UINT64, 0).front();
   if (names.size() != entries + 1)
-    throw std::runtime_error(fmt::format("{}: the checkpoint holds {} entries where it was written with {}",
-                                         file.string(), names.size() - 1, entries));
+    throw std::runtime_error(fmt::format("{}: the checkpoint holds {} where it was written with {}", file.string(),
+                                         counted(names.size() - 1, "entry", "entries"), entries));
   for (const auto& name : names) read_any(*f, name);
 }
 

@@ -6,6 +6,8 @@
 #include <iterator>
 #include <stdexcept>
 
+#include "io/counted.hpp"
+
 namespace gs::io {
 
 namespace {
@@ -51,8 +53,8 @@ CsvWriter CsvWriter::continued(const std::filesystem::path& file, const std::vec
   }
   if (in_header) throw std::runtime_error(fmt::format("{}: no header line", file.string()));
   if (found < rows)
-    throw std::runtime_error(fmt::format("{}: {} rows, fewer than the {} of the checkpoint the run resumes from",
-                                         file.string(), found, rows));
+    throw std::runtime_error(fmt::format("{}: {}, fewer than the {} of the checkpoint the run resumes from",
+                                         file.string(), counted(found, "row"), rows));
   in.close();
   // The kept part replaces the file whole, so that a failure here loses nothing.
   replace_file(file, kept);

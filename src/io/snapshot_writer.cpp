@@ -13,6 +13,7 @@
 #include <string_view>
 #include <system_error>
 
+#include "io/counted.hpp"
 #include "io/hdf5_read.hpp"
 #include "io/output_file.hpp"
 #include "io/program_version.hpp"
@@ -311,8 +312,8 @@ void SnapshotWriter::resume(std::size_t count) {
       at = end;
     }
     if (grids_.size() < count)
-      throw std::runtime_error(fmt::format("{}: lists {} snapshots, fewer than the {} of the checkpoint",
-                                           xdmf_path().string(), grids_.size(), count));
+      throw std::runtime_error(fmt::format("{}: lists {}, fewer than the {} of the checkpoint",
+                                           xdmf_path().string(), counted(grids_.size(), "snapshot"), count));
   }
   for (std::size_t k = count;; ++k) {
     const path file = dir_ / (snapshot_name(basename_, k) + ".h5");

@@ -8,6 +8,8 @@
 #include <stdexcept>
 #include <utility>
 
+#include "io/counted.hpp"
+
 namespace gs {
 
 namespace {
@@ -41,8 +43,8 @@ void load_particles(const io::CheckpointReader& r, ParticleSet& ps) {
   for (const auto& [name, values] : real_arrays(ps)) {
     *values = r.reals(name);
     if (values->size() != kind.size())
-      throw std::runtime_error(fmt::format("{}: particle array '{}' has {} values for {} particles", r.path().string(),
-                                           name, values->size(), kind.size()));
+      throw std::runtime_error(fmt::format("{}: particle array '{}' has {} for {}", r.path().string(), name,
+                                           io::counted(values->size(), "value"), io::counted(kind.size(), "particle")));
   }
   ps.kind.resize(kind.size());
   for (std::size_t i = 0; i < kind.size(); ++i) {
@@ -53,8 +55,8 @@ void load_particles(const io::CheckpointReader& r, ParticleSet& ps) {
   }
   ps.id = r.ids("id");
   if (ps.id.size() != kind.size())
-    throw std::runtime_error(fmt::format("{}: particle array 'id' has {} values for {} particles", r.path().string(),
-                                         ps.id.size(), kind.size()));
+    throw std::runtime_error(fmt::format("{}: particle array 'id' has {} for {}", r.path().string(),
+                                         io::counted(ps.id.size(), "value"), io::counted(kind.size(), "particle")));
   const std::uint64_t next_id = r.count("next_id");
   if (next_id > std::numeric_limits<std::uint32_t>::max() ||
       std::any_of(ps.id.begin(), ps.id.end(), [&](std::uint32_t id) { return id >= next_id; }))
