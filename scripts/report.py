@@ -255,7 +255,7 @@ def cost(run):
 def markdown(run, figures):
     name, description = run.case["case"]["name"], run.case["case"].get("description", "")
     window = (f"averaged over t = {fmt(run.get('run.window_start'))} to {fmt(run.get('run.window_end'))} s "
-              f"({fmt(run.get('run.snapshots'), ',.0f')} snapshots)")
+              f"({fmt(run.get('run.snapshots'), ',.0f')} snapshot{'' if run.get('run.snapshots') == 1 else 's'})")
     lines = [f"# Run report: {name}", "", description, "",
              f"Run folder `{run.path}`; scheme {run.case['numerics']['scheme']}, "
              f"l0 = {run.case['numerics']['particle_spacing'] * 1000:g} mm; profiles {window}.", "",
@@ -619,7 +619,6 @@ def main():
     entries = [entry for name, figure in FIGURES for entry in draw(run, name, figure)]
     report = run.out / "report.md"
     report.write_text(markdown(run, entries))
-    print(report)
 
 
 if __name__ == "__main__":

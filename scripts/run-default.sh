@@ -10,5 +10,5 @@ scripts/install-deps.sh
 scripts/build.sh
 dir=$(build/gravelsph run cases/b1_q90.toml --set numerics.particle_spacing=0.02 --set numerics.end_time=20 \
   --set analysis.window_start=10 --set analysis.window_end=20 "$@")
-build/gravelsph report "$dir"
+build/gravelsph report "$dir" > /dev/null   # its path is in the line below
 echo "report in $dir/report/report.md (open $dir/particles.xdmf in ParaView)"

@@ -45,5 +45,6 @@ dir=$("$prefix/bin/gravelsph" run "$case" "${settings[@]}" --threads 1 2> run.er
 [ "$(cat "$dir/installed_report_ran")" = "$share/python/gravelsph/__init__.py" ] ||
   fail "the report used the package at $(cat "$dir/installed_report_ran"), not the installed one"
 grep -q "^# Run report: b1_q90" "$dir/report/report.md" || fail "no report: $(cat report.err)"
+[ "$(cat report.out)" = "$dir/report/report.md" ] || fail "report printed '$(cat report.out)', not the report's path once"
 [ -f "$dir/report/fig05_velocity.png" ] || fail "the report drew no snapshot figure"
 echo "installed in $prefix; check, run and report of b1_q90 from $PWD"
