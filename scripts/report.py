@@ -4,7 +4,8 @@
 Reads, through the gravelsph package (python/gravelsph, `load_run`), the run's resolved.toml, summary.toml,
 snapshots and open_channel.csv and what `gravelsph analyse` wrote (analysis/summary.toml, profiles.csv,
 series.csv). The report opens with a verdict on the run against the criteria
-of Kazemi et al. (2020), Section 5.1, sets its fits beside the paper's Tables 3-5, gives the run's cost and draws
+of Kazemi et al. (2020), Section 5.1, sets its fits beside the paper's Tables 3-5 when its inputs are one of the
+paper's tests (the analysis's paper.test) and says there are no paper figures otherwise, gives the run's cost and draws
 the run's versions of the paper's Figs. 5-9, 12/13, 18 and 23-24 and of its mass bookkeeping. A figure whose
 inputs are missing is left out with a note; a missing resolved.toml, summary.toml or analysis/summary.toml stops
 the report.
@@ -32,17 +33,19 @@ MASS_LIMIT = 1e-9  # largest |mass balance| relative to the fluid mass
 SNAPSHOT_PANELS = 4
 REQUIRED = ("resolved.toml", "summary.toml", "analysis/summary.toml")
 
-# The paper's values: Table 3 (SPH RMSE of u [m/s] and du/dz [1/s] in the roughness layer, then in the free flow),
-# Table 4 ((z_d - z_t)/Delta_s and R^2 of the experiment, then of SPH), Table 5 (SPH R^2 of the lower, upper part).
+# The paper's values by Table 1's test id, shown only for a run whose inputs are that test's (the analysis's
+# paper.test): Table 3 (SPH RMSE of u [m/s] and du/dz [1/s] against the experiment in the roughness layer, then in
+# the free flow), Table 4 ((z_d - z_t)/Delta_s and R^2 of the experiment, then of SPH), Table 5 (SPH R^2 of the
+# lower, upper part).
 PAPER = {
-    "b1_q90": ((0.106, 1.49, 0.058, 1.09), (0.44, 0.997, 0.68, 0.983), (0.985, 0.926)),
-    "b1_q120": ((0.115, 2.22, 0.066, 0.98), (0.45, 0.998, 0.65, 0.985), (0.983, 0.923)),
-    "b1_q150": ((0.113, 2.51, 0.074, 0.82), (0.47, 0.995, 0.63, 0.985), (0.994, 0.972)),
-    "b1_q180": ((0.118, 2.31, 0.072, 0.98), (0.47, 0.989, 0.63, 0.988), (0.996, 0.987)),
-    "b2_q90": ((0.062, 2.11, 0.025, 0.48), (0.56, 0.997, 0.63, 0.999), (0.994, 0.958)),
-    "b2_q150": ((0.119, 1.78, 0.041, 1.07), (0.48, 0.991, 0.69, 0.996), (0.987, 0.953)),
-    "b2_q220": ((0.150, 2.97, 0.056, 1.13), (0.54, 0.987, 0.72, 0.993), (0.990, 0.950)),
-    "b2_q250": ((0.176, 3.28, 0.057, 1.52), (0.52, 0.976, 0.76, 0.984), (0.989, 0.951)),
+    "B1-Q90": ((0.106, 1.49, 0.058, 1.09), (0.44, 0.997, 0.68, 0.983), (0.985, 0.926)),
+    "B1-Q120": ((0.115, 2.22, 0.066, 0.98), (0.45, 0.998, 0.65, 0.985), (0.983, 0.923)),
+    "B1-Q150": ((0.113, 2.51, 0.074, 0.82), (0.47, 0.995, 0.63, 0.985), (0.994, 0.972)),
+    "B1-Q180": ((0.118, 2.31, 0.072, 0.98), (0.47, 0.989, 0.63, 0.988), (0.996, 0.987)),
+    "B2-Q90": ((0.062, 2.11, 0.025, 0.48), (0.56, 0.997, 0.63, 0.999), (0.994, 0.958)),
+    "B2-Q150": ((0.119, 1.78, 0.041, 1.07), (0.48, 0.991, 0.69, 0.996), (0.987, 0.953)),
+    "B2-Q220": ((0.150, 2.97, 0.056, 1.13), (0.54, 0.987, 0.72, 0.993), (0.990, 0.950)),
+    "B2-Q250": ((0.176, 3.28, 0.057, 1.52), (0.52, 0.976, 0.76, 0.984), (0.989, 0.951)),
 }
 
 # Streamwise stations drawn on the flume: label, key in [zone].
@@ -99,8 +102,12 @@ class Run:
         self.file(name)
         return self.data.series[name.removesuffix(".csv")]
 
+    def paper_test(self):
+        """Table 1's id of the paper's test whose inputs this run has ("B1-Q90"), or None."""
+        return self.get("paper.test") or None
+
     def unit_discharge(self):
-        """q = Q / W, the measured discharge per unit width [m^2/s]."""
+        """q = Q / W, the case's discharge per unit width [m^2/s]."""
         return self.case["flow"]["discharge"] / self.case["flow"]["flume_width"]
 
     def stations(self, which):
@@ -142,8 +149,11 @@ def verdict(run):
         since = "never steady" if steady_from < 0 else f"steady since t = {steady_from:.3g} s"
     changes = None if depth_change is None or u_change is None else max(abs(depth_change), abs(u_change))
     # The changes against the criterion and the analysis's own verdict (steady before the window starts).
-    checks = [c for c in (below(changes, STEADY_LIMIT), run.get("steadiness.steady")) if c is not None]
+    # The flow's series settled (steadiness.flow_steady) and so did the outlet wall (steadiness.steady).
+    checks = [c for c in (below(changes, STEADY_LIMIT), run.get("steadiness.flow_steady"),
+                          run.get("steadiness.steady")) if c is not None]
     steady = all(checks) if checks else None
+    wall_settled = run.get("outlet_wall.settled")
     uniform = run.get("uniformity.difference")
     ubar = ", ".join(fmt(run.get(f"uniformity.ubar_{x}"), ".4f") for x in ("x_l", "x_m", "x_r"))
     error = run.get("flow.discharge_error")
@@ -151,8 +161,11 @@ def verdict(run):
     rows = [
         (mark(steady), "Steady",
          f"{since} (window from {fmt(run.get('run.window_start'))} s); last 5 s before the window end: "
-         f"depth {percent(depth_change)}, ū {percent(u_change)}",
-         f"< {STEADY_LIMIT:.0%} change in depth and ū at $X_m$, from before the window"),
+         f"depth {percent(depth_change)}, ū {percent(u_change)}; outlet wall "
+         f"{'n/a' if wall_settled is None else ('settled' if wall_settled else 'still moving')}",
+         f"< {STEADY_LIMIT:.0%} change in depth and ū at $X_m$, from before the window, with the outlet wall settled"),
+        (mark(wall_settled), "Outlet wall", wall_text(run),
+         "$H_{ow}$ fixed over the window (the paper tunes it by trial, Section 5.1)"),
         (mark(below(uniform, UNIFORM_LIMIT)), "Uniform",
          f"ū at $X_l$, $X_m$, $X_r$ = {ubar} m/s: difference {percent(uniform)}",
          f"< {UNIFORM_LIMIT:.0%} difference over the zone"),
@@ -161,7 +174,9 @@ def verdict(run):
          f"{run.unit_discharge():.4f} m²/s: error {percent(error, '+.2f')}", f"< {DISCHARGE_LIMIT:.0%}"),
         ("–", "Surface", surface_text(run),
          "parallel to the bed (H_ow adjusted until it is, Section 5.1)"),
-        ("–", "Depth", depth_text(run), "not stated; the paper's H_ow was 90-100 % of it"),
+        ("–", "Depth", depth_text(run),
+         "not stated; the paper's H_ow was 90-100 % of the experiment's depth" if run.paper_test() else
+         "none: the paper has no test with this run's inputs"),
         (mark(below(mass, MASS_LIMIT)), "Mass balance",
          f"largest \\|mass balance\\| / fluid mass = {fmt(mass, '.2e')}", f"< {MASS_LIMIT:.0e}"),
         ("–", "Pressure noise", f"RMS of p − p_hydrostatic = {percent(run.get('noise.pressure'))} of "
@@ -183,13 +198,33 @@ def surface_text(run):
     return text + (f", {slope / bed:.2g} times the bed slope $S_0$ = {bed:.2g}" if bed else "")
 
 
-def depth_text(run):
-    """The depth at X_m against the experiment's (Table 1)."""
-    depth, measured = run.get("flow.depth"), run.get("flow.experiment_depth")
-    if depth is None or not measured:
+def wall_text(run):
+    """The outlet wall over the window: fixed, settled when its control froze, or still moving."""
+    control, start, end, change, frozen_at, settled = (run.get(f"outlet_wall.{k}") for k in (
+        "control", "height_start", "height_end", "change", "frozen_at", "settled"))
+    if control is None or end is None:
         return "n/a"
-    return (f"$z_{{ws}} - z_b$ at $X_m$ = {depth:.4f} m, {depth / measured:.0%} of the experiment's "
-            f"{measured:.4f} m (Table 1)")
+    if control == "fixed":
+        return f"fixed at $H_{{ow}}$ = {end:.4f} m"
+    if settled:
+        return f"settled: its control froze at t = {frozen_at:.3g} s, $H_{{ow}}$ = {end:.4f} m"
+    return (f"still moving: its control had not frozen by the window's start; $H_{{ow}}$ changed by "
+            f"{fmt(change, '+.1f', 1e3)} mm over the window, from {fmt(start, '.4f')} to {end:.4f} m")
+
+
+def depth_text(run):
+    """The depth at X_m against the column model's normal depth and, for a paper test, the experiment's."""
+    depth, column, measured = (run.get(f"flow.{k}") for k in ("depth", "column_depth", "experiment_depth"))
+    if depth is None:
+        return "n/a"
+    text = f"$z_{{ws}} - z_b$ at $X_m$ = {depth:.4f} m"
+    if column:
+        text += f"; the column model's normal depth for this q: {column:.4f} m ({depth / column:.0%})"
+    else:
+        text += "; the column model carries this q at no depth"
+    if run.paper_test() and measured:
+        text += f"; the experiment's depth ({run.paper_test()}, Table 1): {measured:.4f} m ({depth / measured:.0%})"
+    return text
 
 
 def largest_mass_imbalance(run):
@@ -208,9 +243,10 @@ def table(header, rows):
 
 def paper_tables(run):
     """Tables 3-5 of the paper for this run, with the paper's values for its case."""
-    paper = PAPER.get(run.case["case"]["name"])
+    test = run.paper_test()
+    paper = PAPER.get(test) if test else None
     rmse_keys = ("u_roughness", "dudz_roughness", "u_free", "dudz_free")
-    rows3 = [[f"this run (against {run.get('rmse.reference') or 'n/a'})"]
+    rows3 = [[f"this run, SPH against {run.get('rmse.reference') or 'n/a'}"]
              + [fmt(run.get(f"rmse.{k}")) for k in rmse_keys]]
     rows4 = [["this run", fmt(run.get("log_law.relative_z_d"), ".2f"), fmt(run.get("log_law.r2"), ".3f"),
               fmt(run.get("log_law.z_d"), ".4f"), fmt(run.get("log_law.u_star"), ".4f"),
@@ -219,11 +255,21 @@ def paper_tables(run):
              + [fmt(run.get(f"sigmoid.{k}"), ".3g") for k in ("alpha", "beta")]]
     if paper:
         rmse, log_law, sigmoid = paper
-        rows3.append(["paper, SPH against experiment"] + [f"{v:g}" for v in rmse])
-        rows4.append(["paper, experiment", f"{log_law[0]:.2f}", f"{log_law[1]:.3f}", "", "", ""])
-        rows4.append(["paper, SPH", f"{log_law[2]:.2f}", f"{log_law[3]:.3f}", "", "", ""])
-        rows5.append(["paper, SPH", f"{sigmoid[0]:.3f}", f"{sigmoid[1]:.3f}", "", "", ""])
-    note = [] if paper else [f"The paper has no values for case {run.case['case']['name']}: only this run's.", ""]
+        rows3.append([f"paper ({test}), SPH against the experiment"] + [f"{v:g}" for v in rmse])
+        rows4.append([f"paper ({test}), experiment", f"{log_law[0]:.2f}", f"{log_law[1]:.3f}", "", "", ""])
+        rows4.append([f"paper ({test}), SPH", f"{log_law[2]:.2f}", f"{log_law[3]:.3f}", "", "", ""])
+        rows5.append([f"paper ({test}), SPH", f"{sigmoid[0]:.3f}", f"{sigmoid[1]:.3f}", "", "", ""])
+    if paper:
+        note = [f"This run has the inputs of the paper's test {test} (Table 1; {run.get('paper.tolerance')}): the "
+                "paper's rows are its figures for that test.", ""]
+    else:
+        note = ["No paper figures for this case: its inputs (bed levels, slope, discharge, water surface) are none of "
+                f"the paper's Table 1 tests ({run.get('paper.tolerance') or 'n/a'}). Only this run's figures are shown.",
+                ""]
+    if run.get("rmse.reference_kind") == "column_model":
+        note += ["This run's RMSE is against the column model (the 1D double-averaged balance at the run's own "
+                 "water surface), not against measured profiles" + ("; the paper's is against the experiment."
+                                                                    if paper else "."), ""]
     return [
         "## Velocity profile against the paper", "", *note,
         "**Table 3.** RMSE of u and du/dz at $X_m$ in the roughness layer ($z_a \\le z \\le z_c$) and the free flow "
@@ -256,7 +302,15 @@ def markdown(run, figures):
     name, description = run.case["case"]["name"], run.case["case"].get("description", "")
     window = (f"averaged over t = {fmt(run.get('run.window_start'))} to {fmt(run.get('run.window_end'))} s "
               f"({fmt(run.get('run.snapshots'), ',.0f')} snapshot{'' if run.get('run.snapshots') == 1 else 's'})")
-    lines = [f"# Run report: {name}", "", description, "",
+    flow = run.case["flow"]
+    title = (f"# Run report: {name}, Q = {flow['discharge'] * 1e3:.4g} l/s (q = {run.unit_discharge():.4f} m²/s), "
+             f"$z_{{ws}}$ = {flow['water_surface']:.4f} m")
+    if run.paper_test():
+        about = f"{description} This run is the paper's test {run.paper_test()} (Table 1)."
+    else:
+        about = (f"Not one of the paper's tests. The case file's description, written for its own inputs: "
+                 f"\"{description}\"")
+    lines = [title, "", about, "",
              f"Run folder `{run.path}`; scheme {run.case['numerics']['scheme']}, "
              f"l0 = {run.case['numerics']['particle_spacing'] * 1000:g} mm; profiles {window}.", "",
              "## Verdict", "", *verdict(run), "", *paper_tables(run), *cost(run), "## Figures", ""]
@@ -504,7 +558,7 @@ def velocity_profiles(run):
         ax.set_xlabel(label)
         ax.legend(fontsize=8)
     axes[0].set_ylabel("z [m]")
-    figure = {"b1": "Fig. 12", "b2": "Fig. 13"}.get(run.case["case"]["name"][:2], "Figs. 12/13")
+    figure = {"B1": "Fig. 12", "B2": "Fig. 13"}.get((run.paper_test() or "")[:2], "Figs. 12/13")
     return [(save(fig, run, "fig12_profiles.png"),
              f"**{figure} (paper's {figure}).** Time-averaged profiles at $X_m^s$: streamwise velocity, its "
              f"gradient and the resolved, modelled and total shear stress, with the reference ({reference}; dots) "
@@ -578,16 +632,21 @@ def bookkeeping(run):
     axes[1].axhline(MASS_LIMIT, color="tab:red", lw=0.8, ls="--", label=f"{MASS_LIMIT:.0e}")
     axes[1].set_ylabel("|mass balance| / held")
     axes[1].legend(fontsize=8)
-    depth = run.case_levels["z_ws"] - run.level("z_b")
     axes[2].plot(t, d["wall_height [m]"], label="$H_{ow}$")
-    axes[2].axhspan(0.9 * depth, depth, color="0.85", label="90-100 % of the measured depth")
+    measured = run.get("flow.experiment_depth") if run.paper_test() else None
+    if measured:
+        axes[2].axhspan(0.9 * measured, measured, color="0.85", label="90-100 % of the experiment's depth")
+    column = run.get("flow.column_depth")
+    if column:
+        axes[2].axhline(column, color="k", lw=0.8, ls=":", label="column model's normal depth")
     axes[2].set(xlabel="t [s]", ylabel="outflow wall height [m]")
     axes[2].legend(fontsize=8)
     return [(save(fig, run, "bookkeeping.png"),
              "**Bookkeeping (no paper figure).** Fluid mass that entered, left and came back through the open "
              "boundaries, and the mass held, per unit width; the mass balance relative to the held mass; and the "
-             "height of the outflow's imaginary wall above $z_b$ with the paper's range (90 to 100 % of the "
-             "measured $z_{ws} - z_b$, Section 5.1).")]
+             "height of the outflow's imaginary wall above $z_b$ with the column model's normal depth for the run's "
+             "discharge and, for a paper test, the paper's range (90 to 100 % of the experiment's $z_{ws} - z_b$, "
+             "Section 5.1).")]
 
 
 FIGURES = (("Figs. 5 and 6 (snapshots)", flume_snapshots), ("Fig. 7 (porosity)", porosity_snapshot),

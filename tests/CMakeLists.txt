@@ -89,6 +89,18 @@ add_test(NAME Install.InstalledProgramRunsAndReportsFromAnotherFolder
 set_tests_properties(Install.InstalledProgramRunsAndReportsFromAnotherFolder PROPERTIES LABELS unit TIMEOUT 300
                      ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=passive")
 
+# The report of a coarse B1-Q90 (tests/report_paper_rows.sh SCENARIO): the paper's rows for the paper's
+# inputs only, and the outlet wall in the verdict.
+function(gravelsph_report name scenario)
+  add_test(NAME Report.${name} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/report_paper_rows.sh $<TARGET_FILE:gravelsph>
+                                       ${CMAKE_SOURCE_DIR} ${scenario})
+  set_tests_properties(Report.${name} PROPERTIES LABELS unit TIMEOUT 300
+                       ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=passive")
+endfunction()
+gravelsph_report(APaperCaseShowsThePaperRowsAndTheExperimentsDepth paper)
+gravelsph_report(AModifiedCaseShowsNoPaperRowAndItsOwnDischarge modified)
+gravelsph_report(AnOutletWallStillUnderControlIsNotSteady moving_wall)
+
 # Faults of a run and its folder (tests/run_folder_faults.sh SCENARIO), each on a coarse still-water run.
 function(gravelsph_fault name scenario)
   add_test(NAME RunFolderFaults.${name} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_folder_faults.sh

@@ -188,3 +188,31 @@ TEST(CaseSetup, ProbeOutsideTheDomainIsAnError) {
   EXPECT_NE(e[0].message.find("point 2 (x, z) = (5, 0.01) m lies outside the domain"), std::string::npos)
       << e[0].message;
 }
+
+namespace {
+
+bool warned_about(const std::vector<std::string>& settings, const std::string& words) {
+  std::vector<std::string> overrides{"numerics.particle_spacing=0.02"};
+  overrides.insert(overrides.end(), settings.begin(), settings.end());
+  const auto c = gs::config::CaseFile::load(std::string(GRAVELSPH_SOURCE_DIR) + "/cases/b1_q90.toml", gs::case_schema(),
+                                            overrides);
+  for (const auto& w : gs::set_up(c).warnings)
+    if (w.find(words) != std::string::npos) return true;
+  return false;
+}
+
+}  // namespace
+
+TEST(CaseSetup, EndTimeBeforeTheAnalysisWindowIsWarnedAbout) {
+  EXPECT_TRUE(warned_about({"numerics.end_time=20"}, "before the analysis window"));
+  EXPECT_TRUE(warned_about({"numerics.end_time=40"}, "before the end of the analysis window"));
+  EXPECT_FALSE(warned_about({"numerics.end_time=45"}, "analysis window"));
+  EXPECT_FALSE(
+      warned_about({"numerics.end_time=20", "analysis.window_start=10", "analysis.window_end=20"}, "analysis window"));
+}
+
+TEST(CaseSetup, EndTimeBeforeTheOutletSpinUpEndsIsWarnedAbout) {
+  EXPECT_TRUE(warned_about({"numerics.end_time=20"}, "before the outlet's spin-up ends"));
+  EXPECT_FALSE(warned_about({"numerics.end_time=30"}, "spin-up"));
+  EXPECT_FALSE(warned_about({"numerics.end_time=20", "outflow.control=\"fixed\""}, "spin-up"));
+}

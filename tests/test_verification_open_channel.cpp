@@ -75,7 +75,7 @@ TEST(VerificationOpenChannel, ReachesASteadyState) {
   const auto& a = channel().analysis;
   std::printf("steady from t = %.3g s; last 5 s changes: depth %.3g %%, depth-averaged velocity %.3g %%\n",
               a.steady_from, 100 * a.depth_change, 100 * a.velocity_change);
-  EXPECT_TRUE(a.steady);
+  EXPECT_TRUE(a.flow_steady);  // the series; this case's window starts before the outlet's latest freeze
   EXPECT_LT(a.depth_change, 0.02);
   EXPECT_LT(a.velocity_change, 0.02);
 }
@@ -113,7 +113,7 @@ TEST(VerificationOpenChannel, IsphReachesASteadyUniformState) {
   const auto& a = isph_channel().analysis;
   std::printf("steady from t = %.3g s; last changes: depth %.3g %%, velocity %.3g %%; uniformity %.3g %%\n",
               a.steady_from, 100 * a.depth_change, 100 * a.velocity_change, 100 * a.uniformity);
-  EXPECT_TRUE(a.steady);
+  EXPECT_TRUE(a.flow_steady);  // the series; this case's window starts before the outlet's latest freeze
   EXPECT_LT(a.uniformity, 0.02);
 }
 

@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include "analysis/grid_average.hpp"
+#include "analysis/paper_cases.hpp"
 #include "case/bed_setup.hpp"
 #include "case/case_schema.hpp"
 #include "case/setup.hpp"
@@ -296,7 +297,7 @@ OpenChannelAnalysis analyse_open_channel(const fs::path& run, const OpenChannelA
 
   // Steadiness and uniformity.
   a.steady_from = steady_from(a.time, a.depth_series, a.ubar_series, a.depth_change, a.velocity_change);
-  a.steady = a.steady_from >= 0.0 && a.steady_from <= a.window_start + 1e-9;
+  a.flow_steady = a.steady_from >= 0.0 && a.steady_from <= a.window_start + 1e-9;
   a.ubar_x_l = mean(ubar_window[0]);
   a.ubar_x_m = mean(ubar_window[1]);
   a.ubar_x_r = mean(ubar_window[2]);
@@ -311,7 +312,10 @@ OpenChannelAnalysis analyse_open_channel(const fs::path& run, const OpenChannelA
   for (std::size_t col = 0; col < grid.x.size(); ++col) surfaces[col] = surface_sum[col] / n;
   a.z_ws = surfaces[col_m];
   a.depth = a.z_ws - a.z_b;
-  a.experiment_depth = spec.z_ws - a.z_b;
+  a.case_depth = spec.z_ws - a.z_b;
+  const std::optional<PaperCase> paper = matching_paper_case(physical_inputs(c));
+  a.paper_test = paper ? paper->test : std::string();
+  a.experiment_depth = paper ? paper->z_ws - a.z_b : nan;
   a.surface_fall = surfaces[col_l] - surfaces[col_r];
   a.surface_slope = a.surface_fall / (a.x_r - a.x_l);
   a.bed_slope = c.real("fluid.bed_slope");
@@ -348,12 +352,18 @@ OpenChannelAnalysis analyse_open_channel(const fs::path& run, const OpenChannelA
     ColumnInput in = column_input(c, bed);
     in.z_ws = a.z_ws;
     const ColumnProfile col = solve_column(in);
-    ref.name = fmt::format("column model at z_ws = {:.4f} m", a.z_ws);
+    ref.name = fmt::format("the column model at the run's z_ws = {:.4f} m, not the experiment", a.z_ws);
+    a.reference_is_column_model = true;
     ref.z = col.z;
     ref.u = col.u;
     ref.dudz = col.dudz;
   }
   a.reference = ref.name;
+  try {
+    a.column_depth = solve_column_for_discharge(column_input(c, bed), a.discharge_in).z_ws - a.z_b;
+  } catch (const std::invalid_argument&) {
+    a.column_depth = nan;  // the discharge lies beyond what the column carries at any depth
+  }
   for (std::size_t j = 0; j < nodes; ++j) {
     a.u_reference.push_back(interpolate(ref.z, ref.u, a.z[j]));
     a.dudz_reference.push_back(interpolate(ref.z, ref.dudz, a.z[j]));
@@ -406,10 +416,10 @@ OpenChannelAnalysis analyse_open_channel(const fs::path& run, const OpenChannelA
   a.pressure_noise = np ? std::sqrt(p2 / np) / (rho_gz * a.depth) : nan;
   a.velocity_scatter = nu ? std::sqrt(u2 / nu) / a.u_star : nan;
 
-  // The wall height at the end of the window: open_channel.csv's last row up to it, its column found by
-  // name.
+  // The outlet wall: its height series from open_channel.csv (its column found by name) and, under
+  // control, when the control froze (log.txt) and the latest it can.
   std::ifstream series(run / "open_channel.csv");
-  a.wall_height = nan;
+  std::vector<double> wall_t, wall_h;
   std::size_t column = 0;
   for (std::string line; std::getline(series, line);) {
     if (line.empty() || line[0] == '#') continue;
@@ -422,8 +432,18 @@ OpenChannelAnalysis analyse_open_channel(const fs::path& run, const OpenChannelA
       column = static_cast<std::size_t>(it - cells.begin());
       continue;
     }
-    if (cells.size() > column && std::stod(cells[0]) <= a.window_end + 1e-9) a.wall_height = std::stod(cells[column]);
+    if (cells.size() > column) {
+      wall_t.push_back(std::stod(cells[0]));
+      wall_h.push_back(std::stod(cells[column]));
+    }
   }
+  const bool controlled = c.string("outflow.control") == "auto";
+  a.outlet =
+      outlet_wall(wall_t, wall_h, a.window_start, a.window_end, controlled,
+                  controlled ? wall_freeze_time(run / "log.txt") : -1.0,
+                  controlled ? c.real("outflow.spin_up") + c.real("outflow.control_interval") : 0.0);
+  a.wall_height = wall_t.empty() ? nan : a.outlet.height_end;
+  a.steady = a.flow_steady && a.outlet.settled;
   return a;
 }
 
@@ -441,15 +461,24 @@ void write_open_channel_analysis(const fs::path& run, const OpenChannelAnalysis&
       "{}\nz_a = {}\nz_ws = {}\ngrid_spacing = {}\n",
       value(a.x_in), value(a.x_1), value(a.x_2), value(a.x_out), value(a.x_l), value(a.x_m), value(a.x_r), value(a.z_b),
       value(a.z_t), value(a.z_c), value(a.z_a), value(a.z_ws), value(a.grid_spacing));
-  t += fmt::format("\n[steadiness]\nsteady = {}\nsteady_from = {}\ndepth_change = {}\nvelocity_change = {}\n", a.steady,
-                   value(a.steady_from), value(a.depth_change), value(a.velocity_change));
+  t += fmt::format(
+      "\n[steadiness]\nsteady = {}\nflow_steady = {}\nsteady_from = {}\ndepth_change = {}\nvelocity_change = {}\n",
+      a.steady, a.flow_steady, value(a.steady_from), value(a.depth_change), value(a.velocity_change));
+  t += fmt::format(
+      "\n[outlet_wall]\ncontrol = \"{}\"\nheight_start = {}\nheight_end = {}\nchange = {}\nfrozen_at = {}\nsettled = "
+      "{}\n",
+      a.outlet.controlled ? "auto" : "fixed", value(a.outlet.height_start), value(a.outlet.height_end),
+      value(a.outlet.change), value(a.outlet.frozen_at), a.outlet.settled);
   t += fmt::format("\n[uniformity]\nubar_x_l = {}\nubar_x_m = {}\nubar_x_r = {}\ndifference = {}\nuniform = {}\n",
                    value(a.ubar_x_l), value(a.ubar_x_m), value(a.ubar_x_r), value(a.uniformity), a.uniform);
   t += fmt::format(
-      "\n[flow]\ndepth = {}\nexperiment_depth = {}\nsurface_fall = {}\nsurface_slope = {}\nbed_slope = {}\n"
+      "\n[flow]\ndepth = {}\ncase_depth = {}\ncolumn_depth = {}\nexperiment_depth = {}\nsurface_fall = "
+      "{}\nsurface_slope = {}\nbed_slope = {}\n"
       "discharge_x_m = {}\ndischarge_in = {}\ndischarge_error = {}\nwall_height = {}\nu_star = {}\n",
-      value(a.depth), value(a.experiment_depth), value(a.surface_fall), value(a.surface_slope), value(a.bed_slope),
-      value(a.discharge_x_m), value(a.discharge_in), value(a.discharge_error), value(a.wall_height), value(a.u_star));
+      value(a.depth), value(a.case_depth), value(a.column_depth), value(a.experiment_depth), value(a.surface_fall),
+      value(a.surface_slope), value(a.bed_slope), value(a.discharge_x_m), value(a.discharge_in),
+      value(a.discharge_error), value(a.wall_height), value(a.u_star));
+  t += fmt::format("\n[paper]\ntest = \"{}\"\ntolerance = \"{}\"\n", a.paper_test, paper_match_tolerance());
   if (a.log_law_ok)
     t += fmt::format("\n[log_law]\nz_d = {}\nrelative_z_d = {}\nu_star = {}\nr2 = {}\npoints = {}\n",
                      value(a.log_law.z_d), value(a.log_law.relative_z_d), value(a.log_law.u_star), value(a.log_law.r2),
@@ -459,9 +488,11 @@ void write_open_channel_analysis(const fs::path& run, const OpenChannelAnalysis&
                      value(a.sigmoid.alpha), value(a.sigmoid.beta), value(a.sigmoid.r2_lower),
                      value(a.sigmoid.r2_upper), value(a.sigmoid.r2));
   if (!a.fit_message.empty()) t += fmt::format("# fits: {}\n", a.fit_message);
-  t += fmt::format("\n[rmse]\nreference = \"{}\"\nu_roughness = {}\ndudz_roughness = {}\nu_free = {}\ndudz_free = {}\n",
-                   a.reference, value(a.rmse_u_roughness), value(a.rmse_dudz_roughness), value(a.rmse_u_free),
-                   value(a.rmse_dudz_free));
+  t += fmt::format(
+      "\n[rmse]\nreference = \"{}\"\nreference_kind = \"{}\"\nu_roughness = {}\ndudz_roughness = {}\nu_free = "
+      "{}\ndudz_free = {}\n",
+      a.reference, a.reference_is_column_model ? "column_model" : "measured", value(a.rmse_u_roughness),
+      value(a.rmse_dudz_roughness), value(a.rmse_u_free), value(a.rmse_dudz_free));
   t += fmt::format("\n[noise]\npressure = {}\nvelocity = {}\n", value(a.pressure_noise), value(a.velocity_scatter));
   io::replace_file(dir / "summary.toml", t);
 
@@ -484,22 +515,40 @@ void write_open_channel_analysis(const fs::path& run, const OpenChannelAnalysis&
 }
 
 std::string describe(const OpenChannelAnalysis& a) {
+  // A value the analysis could not compute is named as such, never printed as a number.
   auto pct = [](double v) { return std::isfinite(v) ? fmt::format("{:.2f} %", 100.0 * v) : std::string("n/a"); };
+  auto num = [](double v, const char* unit, int digits) {
+    return std::isfinite(v) ? fmt::format("{:.{}f} {}", v, digits, unit) : std::string("n/a");
+  };
   std::string s = fmt::format("{} ({}), window {:g} to {:g} s ({} snapshots)\n", a.case_name, a.scheme, a.window_start,
                               a.window_end, a.snapshots);
-  s += fmt::format("  steady: {} (from t = {:.3g} s; last changes depth {}, velocity {})\n", a.steady ? "yes" : "no",
-                   a.steady_from, pct(a.depth_change), pct(a.velocity_change));
-  s += fmt::format("  uniform: {} (depth-averaged velocity at X_l, X_m, X_r {:.4f}, {:.4f}, {:.4f} m/s; {})\n",
-                   a.uniform ? "yes" : "no", a.ubar_x_l, a.ubar_x_m, a.ubar_x_r, pct(a.uniformity));
-  s += fmt::format(
-      "  depth {:.4f} m (z_ws = {:.4f} m), discharge at X_m {:.5f} m^2/s against q = {:.5f} ({}), "
-      "H_ow = {:.4f} m\n",
-      a.depth, a.z_ws, a.discharge_x_m, a.discharge_in, pct(a.discharge_error), a.wall_height);
-  s += fmt::format(
-      "  surface {} {:.1f} mm from X_l to X_r (slope {:.2g}, the bed's {:.2g}); depth {:.0f} % of the "
-      "experiment's {:.4f} m\n",
-      a.surface_fall < 0.0 ? "rises" : "falls", 1e3 * std::abs(a.surface_fall), a.surface_slope, a.bed_slope,
-      100.0 * a.depth / a.experiment_depth, a.experiment_depth);
+  const std::string since = a.steady_from >= 0.0 ? fmt::format("steady from t = {:.3g} s", a.steady_from)
+                                                 : std::string("not steady over any 5 s blocks to the end");
+  std::string wall;
+  if (!a.outlet.controlled)
+    wall = fmt::format("outlet wall fixed at H_ow = {}", num(a.outlet.height_end, "m", 4));
+  else if (a.outlet.settled)
+    wall = fmt::format("outlet wall settled at H_ow = {} (its control froze at t = {:.3g} s)",
+                       num(a.outlet.height_end, "m", 4), a.outlet.frozen_at);
+  else
+    wall = fmt::format("outlet wall still under control, H_ow moved by {} over the window to {}",
+                       num(1e3 * a.outlet.change, "mm", 1), num(a.outlet.height_end, "m", 4));
+  s += fmt::format("  steady: {} (flow {}; {}; last changes depth {}, velocity {})\n", a.steady ? "yes" : "no", since,
+                   wall, pct(a.depth_change), pct(a.velocity_change));
+  s +=
+      fmt::format("  uniform: {} (depth-averaged velocity at X_l, X_m, X_r {}, {}, {}; {})\n", a.uniform ? "yes" : "no",
+                  num(a.ubar_x_l, "m/s", 4), num(a.ubar_x_m, "m/s", 4), num(a.ubar_x_r, "m/s", 4), pct(a.uniformity));
+  s += fmt::format("  depth {} (z_ws = {}), discharge at X_m {} against q = {:.5f} m^2/s ({})\n", num(a.depth, "m", 4),
+                   num(a.z_ws, "m", 4), num(a.discharge_x_m, "m^2/s", 5), a.discharge_in, pct(a.discharge_error));
+  s += fmt::format("  depth against: the column model's normal depth for q, {}; the case's water surface, {}",
+                   num(a.column_depth, "m", 4), num(a.case_depth, "m", 4));
+  s += a.paper_test.empty()
+           ? std::string("; the paper has no test with this run's inputs\n")
+           : fmt::format("; the experiment's ({}, Table 1), {}\n", a.paper_test, num(a.experiment_depth, "m", 4));
+  if (std::isfinite(a.surface_fall))
+    s += fmt::format("  surface {} {:.1f} mm from X_l to X_r (slope {:.2g}, the bed's {:.2g})\n",
+                     a.surface_fall < 0.0 ? "rises" : "falls", 1e3 * std::abs(a.surface_fall), a.surface_slope,
+                     a.bed_slope);
   if (a.log_law_ok)
     s += fmt::format("  log law: (z_d - z_t)/Delta_s = {:.3f}, u* = {:.4f} m/s, R^2 = {:.4f}\n", a.log_law.relative_z_d,
                      a.log_law.u_star, a.log_law.r2);
@@ -507,10 +556,9 @@ std::string describe(const OpenChannelAnalysis& a) {
     s += fmt::format("  sigmoid: alpha = {:.3f}, beta = {:.3f}, R^2 lower {:.3f}, upper {:.3f}\n", a.sigmoid.alpha,
                      a.sigmoid.beta, a.sigmoid.r2_lower, a.sigmoid.r2_upper);
   if (!a.fit_message.empty()) s += "  fits: " + a.fit_message + "\n";
-  s += fmt::format(
-      "  RMSE against {}: roughness layer u {:.4f} m/s, du/dz {:.3f} 1/s; free flow u {:.4f} m/s, "
-      "du/dz {:.3f} 1/s\n",
-      a.reference, a.rmse_u_roughness, a.rmse_dudz_roughness, a.rmse_u_free, a.rmse_dudz_free);
+  s += fmt::format("  RMSE against {}: roughness layer u {}, du/dz {}; free flow u {}, du/dz {}\n", a.reference,
+                   num(a.rmse_u_roughness, "m/s", 4), num(a.rmse_dudz_roughness, "1/s", 3),
+                   num(a.rmse_u_free, "m/s", 4), num(a.rmse_dudz_free, "1/s", 3));
   s += fmt::format("  noise: pressure {} of rho g (z_ws - z_b), velocity scatter {} of u*", pct(a.pressure_noise),
                    pct(a.velocity_scatter));
   return s;

@@ -6,10 +6,12 @@
 //     flux sum_b (m_b / rho_b) u_b W over the column, which counts the mass carried whatever the
 //     particles' nominal volumes add up to) and the depth-averaged velocity q / (z_ws - z_b);
 //   - the time-mean surface's fall over the zone, against the bed slope, and the depth against the
-//     experiment's (the paper's test of the wall height H_ow, Section 5.1);
+//     column model's normal depth for the run's discharge and, when the run is one of the paper's tests
+//     (paper_cases.hpp), the experiment's (the paper's test of the wall height H_ow, Section 5.1);
 //   - steadiness: the means of depth and depth-averaged velocity at X_m over consecutive 5 s blocks
-//     changing by less than 2 % from some time on (reported as that time); uniformity: the depth-averaged time-mean
-//     velocity at X_l, X_m and X_r within 2 % of their mean;
+//     changing by less than 2 % from some time on (reported as that time), with the outlet wall settled
+//     (outlet_wall.hpp); uniformity: the depth-averaged time-mean velocity at X_l, X_m and X_r within 2 %
+//     of their mean;
 //   - time-averaged profiles at X_m over the window: u, du/dz, the resolved shear stress
 //     -rho <u' w'> (u', w' the deviations at the node from its time mean), the modelled one and their
 //     sum; u at X_l and X_r;
@@ -24,6 +26,7 @@
 #include <string>
 #include <vector>
 
+#include "analysis/outlet_wall.hpp"
 #include "analysis/profile_fits.hpp"
 
 namespace gs {
@@ -51,19 +54,25 @@ struct OpenChannelAnalysis {
   int snapshots = 0;  // in the window
   double x_in = 0.0, x_1 = 0.0, x_2 = 0.0, x_out = 0.0, x_l = 0.0, x_m = 0.0, x_r = 0.0;
   double z_b = 0.0, z_t = 0.0, z_c = 0.0, z_a = 0.0, z_ws = 0.0, grid_spacing = 0.0;
-  // Steadiness and uniformity.
-  bool steady = false;
+  // Steadiness (of the flow's series, and with the outlet wall settled) and uniformity.
+  bool flow_steady = false, steady = false;
   double steady_from = -1.0, depth_change = 0.0, velocity_change = 0.0;  // changes: the last block's
   double ubar_x_l = 0.0, ubar_x_m = 0.0, ubar_x_r = 0.0, uniformity = 0.0;
   bool uniform = false;
   // Flow.
   double depth = 0.0, discharge_x_m = 0.0, discharge_in = 0.0, discharge_error = 0.0, wall_height = 0.0;
   double u_star = 0.0;
+  OutletWall outlet;
+  // The paper's test this run is (Table 1's id; empty when its inputs are none of them), and the column
+  // model's normal depth for the run's discharge (NaN when the column model carries it at no depth).
+  std::string paper_test;
+  double column_depth = 0.0;
   // The paper's test of H_ow (Section 5.1): the surface parallel to the bed and the depth near the
   // experiment's. In the model's frame the bed is level (gravity is tilted by S0), so a surface parallel to
   // the bed is level: surface_fall is the time-mean z_ws(X_l) - z_ws(X_r), surface_slope that over
   // X_r - X_l, to be read against bed_slope S0.
-  double experiment_depth = 0.0;  // Table 1's z_ws - z_b
+  double experiment_depth = 0.0;  // Table 1's z_ws - z_b of the paper's test; NaN for a run that is none
+  double case_depth = 0.0;        // the case's flow.water_surface - z_b
   double surface_fall = 0.0, surface_slope = 0.0, bed_slope = 0.0;
   // Fits and errors (ok false when the fit could not be made; message says why).
   LogLawFit log_law;
@@ -72,6 +81,7 @@ struct OpenChannelAnalysis {
   bool sigmoid_ok = false;
   std::string fit_message;
   std::string reference;
+  bool reference_is_column_model = false;
   double rmse_u_roughness = 0.0, rmse_dudz_roughness = 0.0, rmse_u_free = 0.0, rmse_dudz_free = 0.0;
   // Noise.
   double pressure_noise = 0.0, velocity_scatter = 0.0;

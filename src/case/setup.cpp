@@ -6,15 +6,16 @@
 #include <optional>
 #include <stdexcept>
 
-#include "observers/dam_break.hpp"
-#include "observers/open_channel_series.hpp"
-#include "observers/standing_wave.hpp"
-#include "sim/styles.hpp"
 #include "case/bed_setup.hpp"
+#include "case/run_length.hpp"
 #include "case/validation.hpp"
 #include "column/column_model.hpp"
 #include "geometry/layouts.hpp"
 #include "geometry/open_channel.hpp"
+#include "observers/dam_break.hpp"
+#include "observers/open_channel_series.hpp"
+#include "observers/standing_wave.hpp"
+#include "sim/styles.hpp"
 
 namespace gs {
 
@@ -248,6 +249,7 @@ CaseSetup set_up(const config::CaseFile& c) {
   const SchemeStyle& scheme = scheme_style(c.string("numerics.scheme"));
   s.scheme = scheme.make(c, layout.reference_speed);
   if (scheme.warn) scheme.warn(c, s.warnings);
+  warn_about_run_length(c, s.warnings);
   s.end_time = c.real("numerics.end_time");
   s.cost = estimate_run_cost(*s.state, *s.scheme, layout.reference_speed, s.end_time);
   if (!(s.cost.steps <= c.real("numerics.max_steps")))

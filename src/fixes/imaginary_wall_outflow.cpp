@@ -73,13 +73,13 @@ std::string ImaginaryWallOutflow::note(const SimState& state) {
   freeze_noted_ = true;
   const OutflowControl& c = *spec_.control;
   return fmt::format(
-      "imaginary wall: H_ow frozen at {:.4f} m at t = {:.4g} s ({}); the surface fell {:.1f} mm from X_l to X_r at "
-      "the last adjustment",
-      height_, frozen_at_,
-      froze_level() ? fmt::format("surface level and depth steady within {:.1f} mm for {} adjustments",
-                                  1e3 * c.tolerance, c.settle)
-                    : fmt::format("end of the spin-up, before the surface was level and the depth steady within {:.1f} mm",
-                                  1e3 * c.tolerance),
+      "{}{:.4f} m at t = {:.6g} s ({}); the surface fell {:.1f} mm from X_l to X_r at the last adjustment",
+      wall_freeze_note, height_, frozen_at_,
+      froze_level()
+          ? fmt::format("surface level and depth steady within {:.1f} mm for {} adjustments", 1e3 * c.tolerance,
+                        c.settle)
+          : fmt::format("end of the spin-up, before the surface was level and the depth steady within {:.1f} mm",
+                        1e3 * c.tolerance),
       1e3 * (surface_[0] - surface_[2]));
 }
 

@@ -16,6 +16,7 @@
 #include <cmath>
 #include <cstddef>
 #include <optional>
+#include <string_view>
 
 #include "fixes/fix.hpp"
 
@@ -41,6 +42,10 @@ struct OutflowSpec {
   // Eq. (8)'s relaxing factor (outflow.relaxing_factor, docs/model-choices.md).
   RelaxingFactor relaxing_factor = RelaxingFactor::Linear;
 };
+
+// The start of the line the controlled wall writes to the log when it freezes, followed by
+// "<height> m at t = <time> s": what the analysis reads to tell a settled wall from a moving one.
+inline constexpr std::string_view wall_freeze_note = "imaginary wall: H_ow frozen at ";
 
 class ImaginaryWallOutflow final : public Fix {
  public:
@@ -72,7 +77,9 @@ class ImaginaryWallOutflow final : public Fix {
   [[nodiscard]] const OutflowSpec& spec() const { return spec_; }
 
   // The lattice of imaginary particles at the present wall height.
-  [[nodiscard]] ImaginaryLattice lattice() const { return {spec_.x_out, spec_.z_b, height_, spec_.spacing, spec_.layers}; }
+  [[nodiscard]] ImaginaryLattice lattice() const {
+    return {spec_.x_out, spec_.z_b, height_, spec_.spacing, spec_.layers};
+  }
 
  private:
   void adjust(SimState& state);

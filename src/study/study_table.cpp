@@ -40,6 +40,7 @@ const std::vector<Source>& sources() {
       {"steady_from [s]", "analysis/summary.toml", "steadiness.steady_from"},
       {"uniformity [-]", "analysis/summary.toml", "uniformity.difference"},
       {"depth [m]", "analysis/summary.toml", "flow.depth"},
+      {"column_depth [m]", "analysis/summary.toml", "flow.column_depth"},
       {"experiment_depth [m]", "analysis/summary.toml", "flow.experiment_depth"},
       {"surface_fall [m]", "analysis/summary.toml", "flow.surface_fall"},
       {"discharge_error [-]", "analysis/summary.toml", "flow.discharge_error"},
