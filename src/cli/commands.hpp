@@ -37,8 +37,11 @@ struct RunArgs {
 // of a folder from its newest good checkpoint.
 int run(const RunArgs& a);
 
-// `gravelsph column CASE`: the 1D column model of a uniform channel, written as a CSV profile.
+// `gravelsph column CASE`: the 1D column model of a uniform or open channel, written as a CSV profile.
 int column(const CaseArgs& a, double discharge, const std::string& out, int cells);
+// `gravelsph column CASE --fit KEY`: the value of KEY at which the column carries the case's discharge
+// (or `discharge` > 0) at its water surface, printed as `KEY = value`.
+int column_fit(const CaseArgs& a, const std::string& key, double discharge);
 
 struct AnalyseOptions {
   std::string run;             // run folder

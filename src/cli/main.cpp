@@ -2,7 +2,7 @@
 //   gravelsph check CASE [--set key=value]...
 //   gravelsph run CASE [--out DIR] [--threads N] [--set key=value]... [--overwrite]
 //   gravelsph run --resume RUN [--threads N] [--set numerics.end_time=T]
-//   gravelsph column CASE [--discharge q] [--out FILE] [--cells N]
+//   gravelsph column CASE [--discharge q] [--out FILE] [--cells N] [--fit KEY]
 //   gravelsph analyse RUN [--reference CSV] [--from T0] [--to T1]
 //   gravelsph report RUN [--reference CSV] [--from T0] [--to T1]
 //   gravelsph study STUDY [--out DIR] [--jobs N] [--threads N] [--only TEXT]... [--set key=value]...
@@ -49,7 +49,8 @@ bool unknown_command(CLI::App& app, int argc, char** argv) {
   for (const CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) names.push_back(sub->get_name());
   if (std::find(names.begin(), names.end(), word) != names.end()) return false;
   std::string message = fmt::format("error: '{}' is not a gravelsph command", word);
-  if (const auto nearest = gs::config::closest(word, names)) message += fmt::format("; did you mean '{}'?", names[*nearest]);
+  if (const auto nearest = gs::config::closest(word, names))
+    message += fmt::format("; did you mean '{}'?", names[*nearest]);
   std::string list;
   for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
   std::cerr << message << "\ncommands: " << list << " (gravelsph --help describes them)\n";
@@ -91,10 +92,12 @@ int main(int argc, char** argv) {
   auto* params_cmd = app.add_subcommand("params", "print the reference of every case parameter (Markdown)");
   CaseArgs column_args;
   double discharge = 0.0;
-  std::string column_out;
+  std::string column_out, fit_key;
   int cells = 800;
   auto* column_cmd =
-      app.add_subcommand("column", "solve the 1D column model of a uniform channel (steady double-averaged momentum)");
+      app.add_subcommand("column",
+                         "solve the 1D column model of a uniform or open channel (steady double-averaged "
+                         "momentum)");
   add_case_args(column_cmd, column_args);
   column_cmd
       ->add_option("--discharge", discharge, "find the water surface that carries this discharge per unit width, m^2/s")
@@ -102,6 +105,9 @@ int main(int argc, char** argv) {
   column_cmd->add_option("--out", column_out, "CSV file of the profile (default <case.name>_column.csv)");
   column_cmd->add_option("--cells", cells, "grid cells between the bottom and the surface")
       ->check(CLI::Range(10, 1000000));
+  column_cmd->add_option("--fit", fit_key,
+                         "find the value of this numeric [bed] or [turbulence] parameter at which the column carries "
+                         "the case's discharge (or --discharge) at its water surface");
   AnalyseOptions analyse_options;
   auto add_analysis_args = [&](CLI::App* cmd) {
     cmd->add_option("RUN", analyse_options.run, "run folder")->required()->check(CLI::ExistingDirectory);
@@ -141,7 +147,9 @@ int main(int argc, char** argv) {
   try {
     if (*check_cmd) return check(check_args);
     if (*run_cmd) return run(run_args);
-    if (*column_cmd) return column(column_args, discharge, column_out, cells);
+    if (*column_cmd)
+      return fit_key.empty() ? column(column_args, discharge, column_out, cells)
+                             : column_fit(column_args, fit_key, discharge);
     if (*analyse_cmd) return analyse(analyse_options);
     if (*report_cmd) return report(analyse_options);
     if (*study_cmd) return study(study_options);
