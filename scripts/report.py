@@ -251,8 +251,9 @@ def paper_tables(run):
     rows4 = [["this run", fmt(run.get("log_law.relative_z_d"), ".2f"), fmt(run.get("log_law.r2"), ".3f"),
               fmt(run.get("log_law.z_d"), ".4f"), fmt(run.get("log_law.u_star"), ".4f"),
               fmt(run.get("log_law.points"), ",.0f")]]
-    rows5 = [["this run"] + [fmt(run.get(f"sigmoid.{k}"), ".3f") for k in ("r2_lower", "r2_upper", "r2")]
-             + [fmt(run.get(f"sigmoid.{k}"), ".3g") for k in ("alpha", "beta")]]
+    rows5 = [[f"this run, {label}"] + [fmt(run.get(f"{table}.{k}"), ".3f") for k in ("r2_lower", "r2_upper", "r2")]
+             + [fmt(run.get(f"{table}.{k}"), ".3g") for k in ("alpha", "beta")]
+             for table, label in (("sigmoid", "Eq. (10)"), ("sigmoid_cubic", "X + X³ in place of X"))]
     if paper:
         rmse, log_law, sigmoid = paper
         rows3.append([f"paper ({test}), SPH against the experiment"] + [f"{v:g}" for v in rmse])
@@ -280,7 +281,8 @@ def paper_tables(run):
         "$\\Delta_s = z_c - z_t$.", "",
         *table(("", "$(z_d - z_t)/\\Delta_s$", "R²", "$z_d$ [m]", "$u_*$ [m/s]", "points"), rows4), "",
         "**Table 5.** R² of the sigmoid (Eq. 10) in the lower ($z_t \\le z \\le z_a$) and upper "
-        "($z_a < z \\le z_c$) parts of the roughness layer.", "",
+        "($z_a < z \\le z_c$) parts of the roughness layer, and of the sigmoid with $X + X^3$ in place of X that "
+        "Section 5.3 proposes for a longer linear middle part.", "",
         *table(("", "R² lower", "R² upper", "R² all", "α", "β"), rows5), "",
     ]
 
@@ -607,6 +609,15 @@ def sigmoid(run):
                        f"upper {fmt(run.get('sigmoid.r2_upper'), '.3f')}")
     axes[1].plot(x, d["dudz [1/s]"][layer], "o", ms=3, label="SPH")
     axes[1].plot(curve, u_star * alpha * beta * e / (1 + e) ** 2 / delta_s, "k-", lw=1, label="derivative of Eq. (10)")
+    if run.get("sigmoid_cubic.alpha") is not None and run.get("sigmoid_cubic.beta") is not None:
+        # The variant of Section 5.3: X + X^3 in place of X; its gradient carries the factor 1 + 3 X^2.
+        a3, b3 = run.get("sigmoid_cubic.alpha"), run.get("sigmoid_cubic.beta")
+        e3 = np.exp(-b3 * (curve + curve ** 3))
+        axes[0].plot(curve, a3 / (1 + e3), "k--", lw=1,
+                     label=f"X + X³: R² lower {fmt(run.get('sigmoid_cubic.r2_lower'), '.3f')}, "
+                           f"upper {fmt(run.get('sigmoid_cubic.r2_upper'), '.3f')}")
+        axes[1].plot(curve, u_star * a3 * b3 * (1 + 3 * curve ** 2) * e3 / (1 + e3) ** 2 / delta_s, "k--", lw=1,
+                     label="derivative, X + X³")
     for ax, label in zip(axes, (r"$u / u_*$", "du/dz [1/s]")):
         ax.axvline(0.0, color="0.4", lw=0.8, ls="--")
         ax.set(xlabel=r"$X = (z - z_a) / \Delta_s$", ylabel=label)
@@ -615,7 +626,8 @@ def sigmoid(run):
              f"**Figs. 23-24 (paper's Figs. 23 and 24).** Sigmoid in the roughness layer ($z_t \\le z \\le z_c$) at "
              f"$X_m^s$: $u/u_*$ (left) and du/dz (right) against $X = (z - z_a)/\\Delta_s$ with Eq. (10), "
              f"α = {alpha:.3g}, β = {beta:.3g}, $u_*$ = {u_star:.4f} m/s (the log-law fit's), and its derivative "
-             r"$u_* \alpha \beta e^{-\beta X} / (1 + e^{-\beta X})^2 / \Delta_s$. Dashed: X = 0 at $z_a$.")]
+             r"$u_* \alpha \beta e^{-\beta X} / (1 + e^{-\beta X})^2 / \Delta_s$; dashed, the sigmoid with $X + X^3$ in place "
+             r"of X (Section 5.3) where it was fitted. Vertical dashed line: X = 0 at $z_a$.")]
 
 
 def bookkeeping(run):

@@ -39,12 +39,12 @@ Profile log_profile(int above, double noise = 0.0) {
 // Eq. (10) profile every 3 mm over the roughness layer z_t <= z <= z_c (18 points).
 constexpr double kAlpha = 12.0, kBeta = 6.0;
 
-Profile sigmoid_samples(double alpha, double beta) {
+Profile sigmoid_samples(double alpha, double beta, SigmoidArgument form = SigmoidArgument::Linear) {
   Profile p;
   for (int k = 0; k <= 17; ++k) {
     const double z = kTrough + 0.003 * k;
     p.z.push_back(z);
-    p.u.push_back(sigmoid_profile(z, alpha, beta, kTrough, kCrest, kUStar).u);
+    p.u.push_back(sigmoid_profile(z, alpha, beta, kTrough, kCrest, kUStar, form).u);
   }
   return p;
 }
@@ -291,6 +291,30 @@ TEST(ProfileInput, ThrowsWhenZIsNotAscending) {
   EXPECT_THROW(layer_rmse(z, u, z, u, 0.0, 1.0), std::invalid_argument);
   EXPECT_THROW(profile_gradient(z, u), std::invalid_argument);
   EXPECT_THROW(mean_relative_error(z, u, z, u), std::invalid_argument);
+}
+
+TEST(SigmoidFit, WithXPlusXCubedRecoversAlphaAndBetaOfItsExactProfile) {
+  const Profile p = sigmoid_samples(kAlpha, kBeta, SigmoidArgument::Cubic);
+  const SigmoidFit fit = fit_sigmoid(p.z, p.u, kTrough, kCrest, kUStar, SigmoidArgument::Cubic);
+  EXPECT_NEAR(fit.alpha, kAlpha, 1e-6);
+  EXPECT_NEAR(fit.beta, kBeta, 1e-6);
+  EXPECT_GT(fit.r2_lower, 1.0 - 1e-10);
+  EXPECT_GT(fit.r2_upper, 1.0 - 1e-10);
+  // Eq. (10) cannot follow that profile's longer linear middle exactly.
+  EXPECT_LT(fit_sigmoid(p.z, p.u, kTrough, kCrest, kUStar).r2, 1.0 - 1e-4);
+}
+
+TEST(SigmoidFit, WithXPlusXCubedTheGradientIsTheDerivativeOfTheProfile) {
+  // du/dz of sigmoid_profile against a central difference of its u, across the roughness layer.
+  const double dz = 1e-6;
+  for (int k = 0; k <= 10; ++k) {
+    const double z = kTrough + 0.1 * k * (kCrest - kTrough);
+    const auto at = [&](double zz) {
+      return sigmoid_profile(zz, kAlpha, kBeta, kTrough, kCrest, kUStar, SigmoidArgument::Cubic);
+    };
+    const double difference = (at(z + dz).u - at(z - dz).u) / (2 * dz);
+    EXPECT_NEAR(at(z).dudz, difference, 1e-6 * std::abs(difference) + 1e-9) << "z = " << z;
+  }
 }
 
 }  // namespace

@@ -391,6 +391,14 @@ OpenChannelAnalysis analyse_open_channel(const fs::path& run, const OpenChannelA
   } catch (const std::exception& e) {
     a.fit_message = e.what();
   }
+  if (a.log_law_ok) {
+    try {
+      a.sigmoid_cubic = fit_sigmoid(up.z, up.v, a.z_t, a.z_c, a.log_law.u_star, SigmoidArgument::Cubic);
+      a.sigmoid_cubic_ok = true;
+    } catch (const std::exception& e) {
+      a.fit_message += (a.fit_message.empty() ? "" : "; ") + std::string("X + X^3: ") + e.what();
+    }
+  }
 
   // Noise over the zone's particles in the window.
   std::vector<double> zone_mean(nodes, nan);
@@ -438,10 +446,9 @@ OpenChannelAnalysis analyse_open_channel(const fs::path& run, const OpenChannelA
     }
   }
   const bool controlled = c.string("outflow.control") == "auto";
-  a.outlet =
-      outlet_wall(wall_t, wall_h, a.window_start, a.window_end, controlled,
-                  controlled ? wall_freeze_time(run / "log.txt") : -1.0,
-                  controlled ? c.real("outflow.spin_up") + c.real("outflow.control_interval") : 0.0);
+  a.outlet = outlet_wall(wall_t, wall_h, a.window_start, a.window_end, controlled,
+                         controlled ? wall_freeze_time(run / "log.txt") : -1.0,
+                         controlled ? c.real("outflow.spin_up") + c.real("outflow.control_interval") : 0.0);
   a.wall_height = wall_t.empty() ? nan : a.outlet.height_end;
   a.steady = a.flow_steady && a.outlet.settled;
   return a;
@@ -487,6 +494,10 @@ void write_open_channel_analysis(const fs::path& run, const OpenChannelAnalysis&
     t += fmt::format("\n[sigmoid]\nalpha = {}\nbeta = {}\nr2_lower = {}\nr2_upper = {}\nr2 = {}\n",
                      value(a.sigmoid.alpha), value(a.sigmoid.beta), value(a.sigmoid.r2_lower),
                      value(a.sigmoid.r2_upper), value(a.sigmoid.r2));
+  if (a.sigmoid_cubic_ok)
+    t += fmt::format("\n[sigmoid_cubic]\nalpha = {}\nbeta = {}\nr2_lower = {}\nr2_upper = {}\nr2 = {}\n",
+                     value(a.sigmoid_cubic.alpha), value(a.sigmoid_cubic.beta), value(a.sigmoid_cubic.r2_lower),
+                     value(a.sigmoid_cubic.r2_upper), value(a.sigmoid_cubic.r2));
   if (!a.fit_message.empty()) t += fmt::format("# fits: {}\n", a.fit_message);
   t += fmt::format(
       "\n[rmse]\nreference = \"{}\"\nreference_kind = \"{}\"\nu_roughness = {}\ndudz_roughness = {}\nu_free = "
@@ -555,6 +566,9 @@ std::string describe(const OpenChannelAnalysis& a) {
   if (a.sigmoid_ok)
     s += fmt::format("  sigmoid: alpha = {:.3f}, beta = {:.3f}, R^2 lower {:.3f}, upper {:.3f}\n", a.sigmoid.alpha,
                      a.sigmoid.beta, a.sigmoid.r2_lower, a.sigmoid.r2_upper);
+  if (a.sigmoid_cubic_ok)
+    s += fmt::format("  sigmoid with X + X^3: alpha = {:.3f}, beta = {:.3f}, R^2 lower {:.3f}, upper {:.3f}\n",
+                     a.sigmoid_cubic.alpha, a.sigmoid_cubic.beta, a.sigmoid_cubic.r2_lower, a.sigmoid_cubic.r2_upper);
   if (!a.fit_message.empty()) s += "  fits: " + a.fit_message + "\n";
   s += fmt::format("  RMSE against {}: roughness layer u {}, du/dz {}; free flow u {}, du/dz {}\n", a.reference,
                    num(a.rmse_u_roughness, "m/s", 4), num(a.rmse_dudz_roughness, "1/s", 3),

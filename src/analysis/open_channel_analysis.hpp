@@ -15,7 +15,8 @@
 //   - time-averaged profiles at X_m over the window: u, du/dz, the resolved shear stress
 //     -rho <u' w'> (u', w' the deviations at the node from its time mean), the modelled one and their
 //     sum; u at X_l and X_r;
-//   - the log law (Eq. 9) above z_c and the sigmoid (Eq. 10) in the roughness layer (profile_fits.hpp);
+//   - the log law (Eq. 9) above z_c and the sigmoid (Eq. 10) in the roughness layer, and beside it the
+//     sigmoid with X + X^3 in place of X (Section 5.3) (profile_fits.hpp);
 //   - RMSE of u and du/dz in the roughness layer (z_a <= z <= z_c) and the free flow (z > z_c)
 //     against a reference profile (Table 3);
 //   - noise: the RMS deviation of particle pressure from the hydrostatic pressure of the time-averaged
@@ -77,8 +78,8 @@ struct OpenChannelAnalysis {
   // Fits and errors (ok false when the fit could not be made; message says why).
   LogLawFit log_law;
   bool log_law_ok = false;
-  SigmoidFit sigmoid;
-  bool sigmoid_ok = false;
+  SigmoidFit sigmoid, sigmoid_cubic;  // Eq. (10), and with X + X^3 in place of X (Section 5.3)
+  bool sigmoid_ok = false, sigmoid_cubic_ok = false;
   std::string fit_message;
   std::string reference;
   bool reference_is_column_model = false;

@@ -129,7 +129,10 @@ LogLawFit fit_log_law(std::span<const double> z, std::span<const double> u, doub
   return best;
 }
 
-SigmoidFit fit_sigmoid(std::span<const double> z, std::span<const double> u, double z_t, double z_c, double u_star) {
+double sigmoid_argument(SigmoidArgument form, double x) { return form == SigmoidArgument::Cubic ? x + x * x * x : x; }
+
+SigmoidFit fit_sigmoid(std::span<const double> z, std::span<const double> u, double z_t, double z_c, double u_star,
+                       SigmoidArgument form) {
   check_profile("fit_sigmoid", z, u, 3);
   if (!(z_t < z_c)) throw std::invalid_argument("fit_sigmoid: the trough z_t must lie below the crest z_c");
   if (!(u_star != 0.0) || !std::isfinite(u_star)) throw std::invalid_argument("fit_sigmoid: u_star must be nonzero");
@@ -138,7 +141,7 @@ SigmoidFit fit_sigmoid(std::span<const double> z, std::span<const double> u, dou
   for (std::size_t i = 0; i < z.size(); ++i) {
     if (z[i] >= z_t && z[i] <= z_c) {
       zf.push_back(z[i]);
-      x.push_back((z[i] - z_a) / delta_s);
+      x.push_back(sigmoid_argument(form, (z[i] - z_a) / delta_s));  // the fit is in g(X)
       y.push_back(u[i] / u_star);
     }
   }
@@ -157,7 +160,8 @@ SigmoidFit fit_sigmoid(std::span<const double> z, std::span<const double> u, dou
   }
   double alpha = sy / ss;
 
-  // Levenberg-Marquardt on r_i = Y_i - alpha s_i: J = [s_i, alpha X_i s_i (1 - s_i)], damping lambda diag(J^T J).
+  // Levenberg-Marquardt on r_i = Y_i - alpha s_i (x_i = g(X_i)): J = [s_i, alpha x_i s_i (1 - s_i)], damping
+  // lambda diag(J^T J).
   constexpr int kMaxIterations = 500;
   constexpr double kTolerance = 1e-12, kMaxDamping = 1e16;
   double sse = sigmoid_sse(x, y, alpha, beta), lambda = 1e-3;
@@ -196,6 +200,7 @@ SigmoidFit fit_sigmoid(std::span<const double> z, std::span<const double> u, dou
   if (!converged) throw std::runtime_error("fit_sigmoid: Levenberg-Marquardt did not converge");
 
   SigmoidFit fit;
+  fit.form = form;
   fit.alpha = alpha;
   fit.beta = beta;
   std::vector<double> predicted(x.size());
@@ -208,11 +213,13 @@ SigmoidFit fit_sigmoid(std::span<const double> z, std::span<const double> u, dou
   return fit;
 }
 
-SigmoidValue sigmoid_profile(double z, double alpha, double beta, double z_t, double z_c, double u_star) {
+SigmoidValue sigmoid_profile(double z, double alpha, double beta, double z_t, double z_c, double u_star,
+                             SigmoidArgument form) {
   if (!(z_t < z_c)) throw std::invalid_argument("sigmoid_profile: the trough z_t must lie below the crest z_c");
   const double delta_s = z_c - z_t, x = (z - (z_t + 0.5 * delta_s)) / delta_s;
-  const double s = logistic(beta, x);  // e^{-beta X} / (1 + e^{-beta X})^2 = s (1 - s)
-  return {u_star * alpha * s, u_star * alpha * beta * s * (1.0 - s) / delta_s};
+  const double slope = form == SigmoidArgument::Cubic ? 1.0 + 3.0 * x * x : 1.0;  // g'(X)
+  const double s = logistic(beta, sigmoid_argument(form, x));  // e^{-beta g} / (1 + e^{-beta g})^2 = s (1 - s)
+  return {u_star * alpha * s, u_star * alpha * beta * slope * s * (1.0 - s) / delta_s};
 }
 
 ProfileError layer_rmse(std::span<const double> z_model, std::span<const double> model, std::span<const double> z_ref,

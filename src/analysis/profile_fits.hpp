@@ -29,26 +29,37 @@ struct LogLawFit {
 LogLawFit fit_log_law(std::span<const double> z, std::span<const double> u, double z_t, double z_c,
                       double z_max = std::numeric_limits<double>::infinity(), double kappa = 0.41, double step = 1e-3);
 
+// The sigmoid's argument: X itself (Eq. 10), or X + X^3, which Section 5.3 proposes so that the fitted
+// curve keeps a longer linear middle part (its third derivative at X = 0 cancels).
+enum class SigmoidArgument { Linear, Cubic };
+
+// g(X): X, or X + X^3.
+double sigmoid_argument(SigmoidArgument form, double x);
+
 struct SigmoidFit {
+  SigmoidArgument form = SigmoidArgument::Linear;
   double alpha = 0.0, beta = 0.0;
   double r2_lower = 0.0;  // z_t <= z <= z_a, with that part's own mean; NaN if it has under two distinct values
   double r2_upper = 0.0;  // z_a < z <= z_c, likewise
   double r2 = 0.0;        // all fitted points z_t <= z <= z_c
 };
 
-// Eq. (10): Y = alpha / (1 + exp(-beta X)), Y = u / u_*, X = (z - z_a) / Delta_s, Delta_s = z_c - z_t,
+// Eq. (10): Y = alpha / (1 + exp(-beta g(X))), Y = u / u_*, X = (z - z_a) / Delta_s, Delta_s = z_c - z_t,
 // z_a = z_t + Delta_s / 2; alpha and beta by Levenberg-Marquardt least squares on Y over the points with
 // z_t <= z <= z_c (at least three). u_star is given (e.g. from fit_log_law). Starts from beta = 4 (mean dY/dX) / Y(top
 // point), alpha its linear least-squares amplitude; throws std::runtime_error if the iteration does not converge.
-SigmoidFit fit_sigmoid(std::span<const double> z, std::span<const double> u, double z_t, double z_c, double u_star);
+// g(X) = X is the paper's Eq. (10); g(X) = X + X^3 its proposed variant (`form`).
+SigmoidFit fit_sigmoid(std::span<const double> z, std::span<const double> u, double z_t, double z_c, double u_star,
+                       SigmoidArgument form = SigmoidArgument::Linear);
 
 struct SigmoidValue {
-  double u = 0.0;     // u_* alpha / (1 + e^{-beta X})
-  double dudz = 0.0;  // u_* alpha beta e^{-beta X} / (1 + e^{-beta X})^2 / Delta_s
+  double u = 0.0;     // u_* alpha / (1 + e^{-beta g})
+  double dudz = 0.0;  // u_* alpha beta g'(X) e^{-beta g} / (1 + e^{-beta g})^2 / Delta_s
 };
 
-// Eq. (10) and its z-derivative at height z, for plotting a fit against a profile.
-SigmoidValue sigmoid_profile(double z, double alpha, double beta, double z_t, double z_c, double u_star);
+// Eq. (10) (or its variant) and its z-derivative at height z, for plotting a fit against a profile.
+SigmoidValue sigmoid_profile(double z, double alpha, double beta, double z_t, double z_c, double u_star,
+                             SigmoidArgument form = SigmoidArgument::Linear);
 
 struct ProfileError {
   double value = 0.0;

@@ -58,6 +58,8 @@ const std::vector<Source>& sources() {
       {"sigmoid_beta [-]", "analysis/summary.toml", "sigmoid.beta"},
       {"sigmoid_r2_lower [-]", "analysis/summary.toml", "sigmoid.r2_lower"},
       {"sigmoid_r2_upper [-]", "analysis/summary.toml", "sigmoid.r2_upper"},
+      {"sigmoid_cubic_r2_lower [-]", "analysis/summary.toml", "sigmoid_cubic.r2_lower"},
+      {"sigmoid_cubic_r2_upper [-]", "analysis/summary.toml", "sigmoid_cubic.r2_upper"},
       {"period [s]", "analysis/summary.toml", "standing_wave.period"},
       {"period_theory [s]", "analysis/summary.toml", "theory.period"},
       {"period_error [-]", "analysis/summary.toml", "standing_wave.period_error"},
