@@ -3,6 +3,8 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
 #include <stdexcept>
 #include <string>
 
@@ -58,4 +60,29 @@ TEST(ColumnFit, AKeyThatIsNoClosureParameterIsAnError) {
                std::invalid_argument);
   EXPECT_THROW(gs::fit_column_parameter(gs::testing::case_path("b1_q90.toml"), {}, "turbulence.model"),
                std::invalid_argument);
+}
+
+TEST(ColumnFit, TheCalibratedBedsGiveEachPaperDepthWithinFourMillimetres) {
+  // Each of the paper's cases on its bed file's calibrated twin (cases/beds/b?_calibrated.toml): the column
+  // model's normal depth for the case's q against the experiment's z_ws (docs/calibration.md's table).
+  const auto dir = std::filesystem::temp_directory_path() / "gravelsph_calibrated_beds";
+  std::filesystem::create_directories(dir);
+  const std::pair<const char*, const char*> cases[] = {{"b1_q90", "b1"},  {"b1_q120", "b1"}, {"b1_q150", "b1"},
+                                                       {"b1_q180", "b1"}, {"b2_q90", "b2"},  {"b2_q150", "b2"},
+                                                       {"b2_q220", "b2"}, {"b2_q250", "b2"}};
+  for (const auto& [name, bed] : cases) {
+    const auto paper =
+        gs::config::CaseFile::load(gs::testing::case_path(std::string(name) + ".toml"), gs::case_schema());
+    const auto file = dir / (std::string(name) + ".toml");
+    std::ofstream(file) << fmt::format(
+        "include = \"{}/cases/beds/{}_calibrated.toml\"\n[case]\nname = \"{}\"\n[flow]\ndischarge = {}\n"
+        "water_surface = {}\n",
+        GRAVELSPH_SOURCE_DIR, bed, name, paper.real("flow.discharge"), paper.real("flow.water_surface"));
+    const auto c = gs::config::CaseFile::load(file, gs::case_schema());
+    EXPECT_NE(c.real("bed.grain_size"), paper.real("bed.grain_size")) << name;
+    const gs::BedClosures closures = gs::bed_closures(c);
+    const double z_ws = gs::solve_column_for_discharge(gs::column_input(c, closures), gs::case_unit_discharge(c)).z_ws;
+    EXPECT_NEAR(z_ws, c.real("flow.water_surface"), 0.004) << name;
+  }
+  std::filesystem::remove_all(dir);
 }
