@@ -200,16 +200,18 @@ def surface_text(run):
 
 def wall_text(run):
     """The outlet wall over the window: fixed, settled when its control froze, or still moving."""
-    control, start, end, change, frozen_at, settled = (run.get(f"outlet_wall.{k}") for k in (
-        "control", "height_start", "height_end", "change", "frozen_at", "settled"))
+    control, start, end, change, frozen_at, settled, last, last_at = (run.get(f"outlet_wall.{k}") for k in (
+        "control", "height_start", "height_end", "change", "frozen_at", "settled", "last_change", "last_change_at"))
     if control is None or end is None:
         return "n/a"
     if control == "fixed":
         return f"fixed at $H_{{ow}}$ = {end:.4f} m"
     if settled:
         return f"settled: its control froze at t = {frozen_at:.3g} s, $H_{{ow}}$ = {end:.4f} m"
+    moved = (f"its last change {fmt(last, '+.1f', 1e3)} mm at t = {last_at:.3g} s" if last_at is not None and
+             last_at >= 0 else "unchanged so far")
     return (f"still moving: its control had not frozen by the window's start; $H_{{ow}}$ changed by "
-            f"{fmt(change, '+.1f', 1e3)} mm over the window, from {fmt(start, '.4f')} to {end:.4f} m")
+            f"{fmt(change, '+.1f', 1e3)} mm over the window, from {fmt(start, '.4f')} to {end:.4f} m; {moved}")
 
 
 def depth_text(run):

@@ -37,6 +37,8 @@ TEST(AnalysisOutletWall, AControlStillActiveInTheWindowHasNotSettled) {
   const gs::OutletWall late = gs::outlet_wall(s.t, s.h, 10.0, 20.0, true, 12.0, 26.0);
   EXPECT_FALSE(late.settled);
   EXPECT_NEAR(late.change, 0.002, 1e-12);
+  EXPECT_NEAR(late.last_change, 0.0005, 1e-12);  // its last step, at its freeze
+  EXPECT_DOUBLE_EQ(late.last_change_at, 12.0);
   // A control the log notes no freeze of has not settled, even where its height did not change in the
   // window, unless the window starts after the latest time it can freeze.
   EXPECT_FALSE(gs::outlet_wall(s.t, s.h, 15.0, 20.0, true, -1.0, 26.0).settled);

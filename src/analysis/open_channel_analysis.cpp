@@ -472,10 +472,11 @@ void write_open_channel_analysis(const fs::path& run, const OpenChannelAnalysis&
       "\n[steadiness]\nsteady = {}\nflow_steady = {}\nsteady_from = {}\ndepth_change = {}\nvelocity_change = {}\n",
       a.steady, a.flow_steady, value(a.steady_from), value(a.depth_change), value(a.velocity_change));
   t += fmt::format(
-      "\n[outlet_wall]\ncontrol = \"{}\"\nheight_start = {}\nheight_end = {}\nchange = {}\nfrozen_at = {}\nsettled = "
-      "{}\n",
+      "\n[outlet_wall]\ncontrol = \"{}\"\nheight_start = {}\nheight_end = {}\nchange = {}\nlast_change = {}\n"
+      "last_change_at = {}\nfrozen_at = {}\nsettled = {}\n",
       a.outlet.controlled ? "auto" : "fixed", value(a.outlet.height_start), value(a.outlet.height_end),
-      value(a.outlet.change), value(a.outlet.frozen_at), a.outlet.settled);
+      value(a.outlet.change), value(a.outlet.last_change), value(a.outlet.last_change_at), value(a.outlet.frozen_at),
+      a.outlet.settled);
   t += fmt::format("\n[uniformity]\nubar_x_l = {}\nubar_x_m = {}\nubar_x_r = {}\ndifference = {}\nuniform = {}\n",
                    value(a.ubar_x_l), value(a.ubar_x_m), value(a.ubar_x_r), value(a.uniformity), a.uniform);
   t += fmt::format(
@@ -542,8 +543,11 @@ std::string describe(const OpenChannelAnalysis& a) {
     wall = fmt::format("outlet wall settled at H_ow = {} (its control froze at t = {:.3g} s)",
                        num(a.outlet.height_end, "m", 4), a.outlet.frozen_at);
   else
-    wall = fmt::format("outlet wall still under control, H_ow moved by {} over the window to {}",
-                       num(1e3 * a.outlet.change, "mm", 1), num(a.outlet.height_end, "m", 4));
+    wall = fmt::format("outlet wall still under control, H_ow moved by {} over the window to {}{}",
+                       num(1e3 * a.outlet.change, "mm", 1), num(a.outlet.height_end, "m", 4),
+                       a.outlet.last_change_at >= 0.0 ? fmt::format(", its last change {:+.1f} mm at t = {:.3g} s",
+                                                                    1e3 * a.outlet.last_change, a.outlet.last_change_at)
+                                                      : std::string(", unchanged so far"));
   s += fmt::format("  steady: {} (flow {}; {}; last changes depth {}, velocity {})\n", a.steady ? "yes" : "no", since,
                    wall, pct(a.depth_change), pct(a.velocity_change));
   s +=

@@ -28,9 +28,14 @@ OutletWall outlet_wall(const std::vector<double>& t, const std::vector<double>& 
   w.height_start = height_at(t, h, window_start);
   w.height_end = height_at(t, h, window_end);
   w.change = w.height_end - w.height_start;
+  for (std::size_t k = 1; k < t.size() && t[k] <= window_end + 1e-9; ++k)
+    if (h[k] != h[k - 1]) {
+      w.last_change = h[k] - h[k - 1];
+      w.last_change_at = t[k];
+    }
   w.frozen_at = controlled ? frozen_at : -1.0;
-  w.settled = !controlled || (frozen_at >= 0.0 && frozen_at <= window_start + 1e-9) ||
-              window_start >= latest_freeze - 1e-9;
+  w.settled =
+      !controlled || (frozen_at >= 0.0 && frozen_at <= window_start + 1e-9) || window_start >= latest_freeze - 1e-9;
   return w;
 }
 

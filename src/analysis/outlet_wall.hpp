@@ -12,9 +12,11 @@ namespace gs {
 
 struct OutletWall {
   bool controlled = false;
-  double height_start = 0.0, height_end = 0.0;  // H_ow at the last record up to the window's start and end, m
-  double change = 0.0;                          // height_end - height_start, m
-  double frozen_at = -1.0;                      // when the control froze, s; negative: it did not (or fixed)
+  double height_start = 0.0, height_end = 0.0;      // H_ow at the last record up to the window's start and end, m
+  double change = 0.0;                              // height_end - height_start, m
+  double last_change = 0.0, last_change_at = -1.0;  // the last step of H_ow up to the window's end (m) and its
+                                                    // record's time (s); negative time: it never moved
+  double frozen_at = -1.0;                          // when the control froze, s; negative: it did not (or fixed)
   bool settled = false;
 };
 
