@@ -55,11 +55,10 @@ struct GradientSums {
   Acc begin(std::uint32_t a) const { return {gs::load_side(ps, a), {0, 0, 0, 0}}; }
   void interact(Acc& acc, const gs::Pair& pr) {
     const gs::Side B = gs::load_side(ps, pr.b);
-    const gs::PairFactors f = gs::pair_factors(acc.A, B, pr, 1.0);  // only its volumes are read
     if constexpr (Corrected)
-      gs::add_velocity_gradient(acc.A, B, gs::corrected_gradients(pr, L.at(pr.a), L.at(pr.b)), f, acc.g, grad[pr.b]);
+      gs::add_velocity_gradient(acc.A, B, gs::corrected_gradients(pr, L.at(pr.a), L.at(pr.b)), acc.g, grad[pr.b]);
     else
-      gs::add_velocity_gradient(acc.A, B, pr, f, acc.g, grad[pr.b]);
+      gs::add_velocity_gradient(acc.A, B, pr, acc.g, grad[pr.b]);
   }
   void finish(std::uint32_t a, const Acc& acc) { gs::add_to(grad[a], acc.g); }
 };

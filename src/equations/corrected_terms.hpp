@@ -35,10 +35,10 @@ inline VectorShare stress_term(const Side& A, const Side& B, const Stress& ta, c
 
 // The closure's velocity gradient, grad u_a = sum_b V_b (u_b - u_a) (x) L_a grad_a W_ab: exact for a
 // linear velocity field wherever L_a is not the fallback.
-inline void add_velocity_gradient(const Side& A, const Side& B, const CorrectedGradients& g, const PairFactors& f,
-                                  VelocityGradient& ga, VelocityGradient& gb) {
+inline void add_velocity_gradient(const Side& A, const Side& B, const CorrectedGradients& g, VelocityGradient& ga,
+                                  VelocityGradient& gb) {
   const double du = B.u - A.u, dw = B.w - A.w;
-  const auto [va, vb] = pair_volumes(A, B, f);
+  const double va = A.m / (A.rho * A.phi), vb = B.m / (B.rho * B.phi);
   ga.dudx += vb * du * g.ax;
   ga.dudz += vb * du * g.az;
   ga.dwdx += vb * dw * g.ax;

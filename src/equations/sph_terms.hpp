@@ -31,15 +31,6 @@ inline PairFactors pair_factors(const Side& A, const Side& B, const Pair& pr, do
   return {inv * phi2 * r2, inv * rho2 * r2, inv * rho2 * phi2};
 }
 
-// The volumes V = m / (rho phi) of both particles, from the pair's factors (no division):
-// V_a = m_a rho_b phi_b / (rho_a rho_b phi_a phi_b).
-struct PairVolumes {
-  double a, b;
-};
-inline PairVolumes pair_volumes(const Side& A, const Side& B, const PairFactors& f) {
-  return {A.m * B.rho * B.phi * f.inv_rho2 * f.inv_phi2, B.m * A.rho * A.phi * f.inv_rho2 * f.inv_phi2};
-}
-
 struct ScalarShare {
   double a, b;
 };
@@ -62,9 +53,9 @@ inline ScalarShare continuity_term(const Side& A, const Side& B, const Pair& pr,
 // dhc = delta h c0.
 inline ScalarShare density_diffusion_term(const Side& A, const Side& B, double rsa, double rsb, const Pair& pr,
                                           const PairFactors& f, double dhc) {
-  const PairVolumes v = pair_volumes(A, B, f);
+  const double va = A.m * B.rho * B.phi * f.inv_rho2 * f.inv_phi2, vb = B.m * A.rho * A.phi * f.inv_rho2 * f.inv_phi2;
   const double k = 2.0 * dhc * (rsa - rsb) * pr.F * pr.r2 * f.inv_r2;
-  return {v.b * k, -v.a * k};
+  return {vb * k, -va * k};
 }
 
 // Eq. (2), first term: - sum_b m_b/phi_b (P_a + P_b)/(rho_a rho_b) grad_a W_ab.

@@ -7,10 +7,10 @@
 
 namespace gs {
 
-inline void add_velocity_gradient(const Side& A, const Side& B, const Pair& pr, const PairFactors& f,
-                                  VelocityGradient& ga, VelocityGradient& gb) {
+inline void add_velocity_gradient(const Side& A, const Side& B, const Pair& pr, VelocityGradient& ga,
+                                  VelocityGradient& gb) {
   const double du = B.u - A.u, dw = B.w - A.w, gx = pr.F * pr.dx, gz = pr.F * pr.dz;
-  const auto [va, vb] = pair_volumes(A, B, f);
+  const double va = A.m / (A.rho * A.phi), vb = B.m / (B.rho * B.phi);
   ga.dudx += vb * du * gx;
   ga.dudz += vb * du * gz;
   ga.dwdx += vb * dw * gx;

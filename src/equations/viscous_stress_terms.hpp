@@ -24,10 +24,10 @@ inline void add_viscous_and_stress_terms(VectorShare& m, const Side& A, const Si
     VectorShare t;
     if constexpr (G == KernelGradient::Corrected) {
       t = stress_term(A, B, tau[pr.a], tau[pr.b], f, g);
-      add_velocity_gradient(A, B, g, f, grad_a, grad[pr.b]);
+      add_velocity_gradient(A, B, g, grad_a, grad[pr.b]);
     } else {
       t = stress_term(A, B, tau[pr.a], tau[pr.b], pr, f);
-      add_velocity_gradient(A, B, pr, f, grad_a, grad[pr.b]);
+      add_velocity_gradient(A, B, pr, grad_a, grad[pr.b]);
     }
     m = {m.xa + t.xa, m.za + t.za, m.xb + t.xb, m.zb + t.zb};
   }
