@@ -298,7 +298,8 @@ def cost(run):
             ("simulated time", f"{fmt(c.get('end_time'), '.4g')} s"),
             ("wall time", f"{fmt(wall, '.1f')} s ({fmt(wall, '.2f', 1 / 3600)} h)"),
             ("particle-steps per second", f"{fmt(c.get('particle_steps_per_second'), '.3g', 1e-6)} M"),
-            ("largest density variation", percent(c.get("max_density_variation")))]
+            ("largest density variation, fluid", percent(c.get("max_density_variation"))),
+            ("largest density variation, walls", percent(c.get("max_wall_density_variation")))]
     return ["## Cost", "", *table(("Cost", ""), rows), ""]
 
 

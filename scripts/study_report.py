@@ -25,7 +25,7 @@ import gravelsph  # noqa: E402
 
 TEXT_COLUMNS = ("variant", "status", "case", "geometry", "scheme")
 # Columns shown as percentages, and the digits of the others.
-PERCENT = {"max_density_variation [-]", "mass_drift [-]", "pressure_noise [-]", "velocity_noise [-]",
+PERCENT = {"max_density_variation [-]", "max_wall_density_variation [-]", "mass_drift [-]", "pressure_noise [-]", "velocity_noise [-]",
            "period_error [-]", "mechanical_energy_loss [-]", "uniformity [-]", "discharge_error [-]"}
 
 

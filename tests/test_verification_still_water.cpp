@@ -4,9 +4,9 @@
 
 #include <cmath>
 
+#include "case_runner.hpp"
 #include "observers/diagnostics.hpp"
 #include "observers/water_level.hpp"
-#include "case_runner.hpp"
 
 namespace {
 
@@ -19,7 +19,7 @@ struct StillWater {
   double worst_instant = 0.0;  // largest instantaneous |p - rho g d| / (rho g d) after settling
   bool penetrated = false;
   std::string where;
-  double max_density_variation = 0.0;
+  double max_density_variation = 0.0, max_wall_density_variation = 0.0;
 };
 
 const StillWater& result() {
@@ -45,7 +45,9 @@ const StillWater& result() {
             w.worst_instant = std::max(w.worst_instant, std::abs(p / (rho0 * g * d) - 1.0));
           }
           ++w.samples;
-          w.max_density_variation = std::max(w.max_density_variation, gs::measure(s).max_density_variation);
+          const gs::Diagnostics d = gs::measure(s);
+          w.max_density_variation = std::max(w.max_density_variation, d.max_density_variation);
+          w.max_wall_density_variation = std::max(w.max_wall_density_variation, d.max_wall_density_variation);
         });
     return w;
   }();
@@ -76,3 +78,10 @@ TEST(VerificationStillWater, NoFluidParticleCrossesAWall) {
 
 // The speed of sound of the case keeps density variations under 1 %.
 TEST(VerificationStillWater, DensityVariesLessThanOnePercent) { EXPECT_LT(result().max_density_variation, 0.01); }
+
+// The tank's wall particles carry the hydrostatic load as the fluid does: under 1 % as well.
+TEST(VerificationStillWater, WallDensityVariesLessThanOnePercent) {
+  EXPECT_LT(result().max_wall_density_variation, 0.01);
+  std::printf("still water: largest density variation of a wall particle %.3f %%\n",
+              100.0 * result().max_wall_density_variation);
+}

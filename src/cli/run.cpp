@@ -51,11 +51,12 @@ std::string summary_toml(const RunSummary& r, const PressureScheme& scheme, int 
   return fmt::format(
       "# What the run measured about itself.\nscheme = \"{}\"\n{}\nthreads = {}\nsteps = {}\nend_time = {:.9g}\n"
       "wall_seconds = {:.4f}\nparticles = {}\nparticle_steps_per_second = {:.6g}\nmax_density_variation = {:.6g}\n"
-      "min_time_step = {:.6g}\nmax_time_step = {:.6g}\nneighbour_builds = {}\nbytes_per_particle = {}\n"
+      "max_wall_density_variation = {:.6g}\nmin_time_step = {:.6g}\nmax_time_step = {:.6g}\nneighbour_builds = "
+      "{}\nbytes_per_particle = {}\n"
       "interrupted = {}\n",
       scheme.name(), scheme.summary_toml(), threads, r.steps, r.end_time, r.wall_seconds, r.particles,
-      r.particle_steps_per_second, r.max_density_variation, r.min_dt, r.max_dt, r.neighbour_builds,
-      r.bytes_per_particle, r.interrupted);
+      r.particle_steps_per_second, r.max_density_variation, r.max_wall_density_variation, r.min_dt, r.max_dt,
+      r.neighbour_builds, r.bytes_per_particle, r.interrupted);
 }
 
 // Ranks the MPI launcher (Open MPI's or MPICH's mpirun) started this process among (1 without one).
@@ -124,8 +125,8 @@ void set_aside_rejected(const fs::path& dir, const ResumePoint& point, io::Log& 
 
 int run_writer(const RunArgs& a, const config::CaseFile& c, CaseSetup& s) {
   const int nthreads = omp_get_max_threads();
-  io::RunFolder folder =
-      a.resume.empty() ? io::create_run_folder(a.out, c.string("case.name"), a.overwrite) : io::lock_run_folder(a.resume);
+  io::RunFolder folder = a.resume.empty() ? io::create_run_folder(a.out, c.string("case.name"), a.overwrite)
+                                          : io::lock_run_folder(a.resume);
   const fs::path dir = folder.dir;
   ResumePoint point;
   if (a.resume.empty()) {
@@ -145,9 +146,8 @@ int run_writer(const RunArgs& a, const config::CaseFile& c, CaseSetup& s) {
   else
     log.line(fmt::format("{}: resuming {} ({})", version_text(), dir.string(), c.string("case.name")));
   log.line(fmt::format("{}; {}", s.description, particle_counts(s.state->particles)));
-  log.line(fmt::format("l0 = {:.4g} m, h = {:.4g} m, end time {:.4g} s, {}, output to {}",
-                       s.state->discretisation.l0, s.state->discretisation.h, s.end_time,
-                       io::counted(nthreads, "thread"), dir.string()));
+  log.line(fmt::format("l0 = {:.4g} m, h = {:.4g} m, end time {:.4g} s, {}, output to {}", s.state->discretisation.l0,
+                       s.state->discretisation.h, s.end_time, io::counted(nthreads, "thread"), dir.string()));
   for (const auto& w : s.warnings) log.line("warning: " + w);
   if (!a.resume.empty()) set_aside_rejected(dir, point, log);
   s.output.dir = dir;
@@ -180,12 +180,13 @@ int run_writer(const RunArgs& a, const config::CaseFile& c, CaseSetup& s) {
   }
   try {
     io::replace_file(dir / "summary.toml", summary_toml(r, *s.scheme, nthreads));
-    log.line(fmt::format(
-        "{} at t = {:.6g} s after {} steps in {:.1f} s: {:.3g} M particle-steps/s, dt {:.3g} to {:.3g} s",
-        r.interrupted ? "interrupted" : "finished", r.end_time, r.steps, r.wall_seconds,
-        r.particle_steps_per_second / 1e6, r.min_dt, r.max_dt));
+    log.line(
+        fmt::format("{} at t = {:.6g} s after {} steps in {:.1f} s: {:.3g} M particle-steps/s, dt {:.3g} to {:.3g} s",
+                    r.interrupted ? "interrupted" : "finished", r.end_time, r.steps, r.wall_seconds,
+                    r.particle_steps_per_second / 1e6, r.min_dt, r.max_dt));
     if (r.max_density_variation > 0.0)  // an incompressible scheme keeps rho0
-      log.line(fmt::format("largest density variation |rho/rho0 - 1| = {:.3g} %", 100.0 * r.max_density_variation));
+      log.line(fmt::format("largest density variation |rho/rho0 - 1| = {:.3g} % (fluid), {:.3g} % (walls)",
+                           100.0 * r.max_density_variation, 100.0 * r.max_wall_density_variation));
     if (r.max_density_variation > 0.05)
       log.line(fmt::format(
           "warning: density varied by up to {:.3g} %, beyond the 1 % of a weakly compressible fluid: a short peak at "
@@ -196,7 +197,8 @@ int run_writer(const RunArgs& a, const config::CaseFile& c, CaseSetup& s) {
     std::string where = "time per phase:";
     for (std::size_t p = 0; p < phase_names.size(); ++p)
       if (t.seconds(static_cast<Phase>(p)) > 0.0)
-        where += fmt::format(" {} {:.1f} %,", phase_names[p], 100.0 * t.seconds(static_cast<Phase>(p)) / r.wall_seconds);
+        where +=
+            fmt::format(" {} {:.1f} %,", phase_names[p], 100.0 * t.seconds(static_cast<Phase>(p)) / r.wall_seconds);
     where.pop_back();
     log.line(where);
   } catch (const std::exception& e) {

@@ -10,6 +10,8 @@ Diagnostics measure(const SimState& s) {
   const auto& ps = s.particles;
   Diagnostics d;
   for (std::size_t i = 0; i < ps.size(); ++i) {
+    if (ps.kind[i] == Kind::Wall)
+      d.max_wall_density_variation = std::max(d.max_wall_density_variation, std::abs(ps.rho[i] / s.fluid.rho0 - 1.0));
     if (ps.kind[i] != Kind::Fluid) continue;
     d.kinetic += 0.5 * ps.m[i] * (ps.u[i] * ps.u[i] + ps.w[i] * ps.w[i]);
     d.potential -= ps.m[i] * (s.fluid.gx * ps.x[i] + s.fluid.gz * ps.z[i]);

@@ -16,8 +16,9 @@ struct Diagnostics {
   double potential = 0.0;
   double fluid_mass = 0.0;  // kg per m of width
   std::size_t fluid_count = 0;
-  double max_density_variation = 0.0;  // max |rho/rho0 - 1| over fluid
-  double mean_neighbours = 0.0;        // neighbours within the support per fluid particle
+  double max_density_variation = 0.0;       // max |rho/rho0 - 1| over fluid
+  double max_wall_density_variation = 0.0;  // the same over wall particles
+  double mean_neighbours = 0.0;             // neighbours within the support per fluid particle
 };
 
 Diagnostics measure(const SimState& state);

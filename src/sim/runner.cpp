@@ -47,7 +47,8 @@ struct LoopState {
   double next_record = 0.0, next_snapshot = 0.0;
   bool snapshot_is_current = false;
   double first_dt = 0.0;
-  double min_dt = std::numeric_limits<double>::max(), max_dt = 0.0, max_density_variation = 0.0;
+  double min_dt = std::numeric_limits<double>::max(), max_dt = 0.0, max_density_variation = 0.0,
+         max_wall_density_variation = 0.0;
   double particle_steps = 0.0, wall_seconds = 0.0;  // of the whole run, up to the last checkpoint
   OutputCounts outputs;
 
@@ -62,6 +63,7 @@ struct LoopState {
                       std::pair{"min_dt", &s.min_dt},
                       std::pair{"max_dt", &s.max_dt},
                       std::pair{"max_density_variation", &s.max_density_variation},
+                      std::pair{"max_wall_density_variation", &s.max_wall_density_variation},
                       std::pair{"particle_steps", &s.particle_steps},
                       std::pair{"wall_seconds", &s.wall_seconds}};
   }
@@ -171,6 +173,7 @@ RunSummary Runner::run(double end_time, bool progress_on_terminal) {
     loop.min_dt = std::min(loop.min_dt, info.dt);
     loop.max_dt = std::max(loop.max_dt, info.dt);
     loop.max_density_variation = std::max(loop.max_density_variation, info.max_density_variation);
+    loop.max_wall_density_variation = std::max(loop.max_wall_density_variation, info.max_wall_density_variation);
     loop.particle_steps += static_cast<double>(state_.particles.size());
     loop.snapshot_is_current = false;
     if (const auto problem = guard.check(state_, info)) throw diverged(*problem);
@@ -212,6 +215,7 @@ RunSummary Runner::run(double end_time, bool progress_on_terminal) {
   sum.min_dt = loop.min_dt > loop.max_dt ? 0.0 : loop.min_dt;
   sum.max_dt = loop.max_dt;
   sum.max_density_variation = loop.max_density_variation;
+  sum.max_wall_density_variation = loop.max_wall_density_variation;
   sum.bytes_per_particle = driver_.bytes_per_particle(state_);
   return sum;
 }

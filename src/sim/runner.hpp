@@ -40,7 +40,8 @@ struct Observer {
 struct RunSummary {
   std::uint64_t steps = 0;
   double end_time = 0.0, wall_seconds = 0.0, particle_steps_per_second = 0.0;
-  double max_density_variation = 0.0;  // largest |rho/rho0 - 1| of a fluid particle at the end of any step
+  double max_density_variation = 0.0;       // largest |rho/rho0 - 1| of a fluid particle at the end of any step
+  double max_wall_density_variation = 0.0;  // the same of a wall particle
   double min_dt = 0.0, max_dt = 0.0;
   std::size_t particles = 0, bytes_per_particle = 0;
   std::size_t neighbour_builds = 0;

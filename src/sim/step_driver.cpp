@@ -52,24 +52,26 @@ StepInfo StepDriver::step(SimState& state) {
     moved += scheme_.integrate(state, ctx_, stage, dt);
   }
 
-  double speed2 = 0.0, drho_max = 0.0;
+  double speed2 = 0.0, drho_max = 0.0, drho_wall_max = 0.0;
   bool finite = std::isfinite(dt);
   const double rho_ref = state.fluid.rho0;
   const std::size_t m = ps.size();
-#pragma omp parallel for schedule(static) reduction(max : speed2, drho_max) reduction(&& : finite)
+#pragma omp parallel for schedule(static) reduction(max : speed2, drho_max, drho_wall_max) reduction(&& : finite)
   for (std::size_t i = 0; i < m; ++i) {
     if (ps.kind[i] == Kind::Inflow) continue;  // prescribed
     finite = finite && std::isfinite(ps.rho[i]);
+    if (ps.kind[i] == Kind::Wall) drho_wall_max = std::max(drho_wall_max, std::abs(ps.rho[i] / rho_ref - 1.0));
     if (ps.kind[i] != Kind::Fluid) continue;
     speed2 = std::max(speed2, ps.u[i] * ps.u[i] + ps.w[i] * ps.w[i]);
     drho_max = std::max(drho_max, std::abs(ps.rho[i] / rho_ref - 1.0));
-    finite = finite && std::isfinite(ps.u[i]) && std::isfinite(ps.w[i]) && std::isfinite(ps.x[i]) &&
-             std::isfinite(ps.z[i]);
+    finite =
+        finite && std::isfinite(ps.u[i]) && std::isfinite(ps.w[i]) && std::isfinite(ps.x[i]) && std::isfinite(ps.z[i]);
   }
   state.neighbours.add_displacement(moved);
   info.dt = dt;
   info.max_speed = std::sqrt(speed2);
   info.max_density_variation = drho_max;
+  info.max_wall_density_variation = drho_wall_max;
   info.finite = finite;
   state.time += dt;
   ++state.step;

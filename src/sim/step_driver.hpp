@@ -24,10 +24,11 @@ namespace gs {
 
 struct StepInfo {
   double dt = 0.0;
-  double max_speed = 0.0;              // |u| max over fluid particles at the end of the step
-  double max_accel = 0.0;              // |du/dt| max over fluid particles at the start of the step
-  double max_density_variation = 0.0;  // max |rho/rho0 - 1| over fluid particles at the end of the step
-  bool finite = true;                  // every particle's state is a finite number
+  double max_speed = 0.0;                   // |u| max over fluid particles at the end of the step
+  double max_accel = 0.0;                   // |du/dt| max over fluid particles at the start of the step
+  double max_density_variation = 0.0;       // max |rho/rho0 - 1| over fluid particles at the end of the step
+  double max_wall_density_variation = 0.0;  // the same over wall particles
+  bool finite = true;                       // every particle's state is a finite number
 };
 
 class StepDriver {

@@ -36,6 +36,7 @@ const std::vector<Source>& sources() {
       {"steps", "summary.toml", "steps"},
       {"wall_seconds [s]", "summary.toml", "wall_seconds"},
       {"max_density_variation [-]", "summary.toml", "max_density_variation"},
+      {"max_wall_density_variation [-]", "summary.toml", "max_wall_density_variation"},
       {"mass_drift [-]", nullptr, nullptr},
       {"steady_from [s]", "analysis/summary.toml", "steadiness.steady_from"},
       {"uniformity [-]", "analysis/summary.toml", "uniformity.difference"},
