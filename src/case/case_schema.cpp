@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include "case/shapes_setup.hpp"
 #include "config/case_file.hpp"
 #include "sim/styles.hpp"
 
@@ -26,18 +27,19 @@ void geometry_section(config::Schema& s) {
                 "surface lies at (n + 1/2) l0.");
   s.string("geometry.type", std::nullopt,
            {"dam_break", "still_water", "standing_wave", "poiseuille", "porous_box", "uniform_channel", "open_channel",
-            "taylor_green"},
+            "taylor_green", "shapes"},
            "which layout to build (standing_wave: the first sloshing mode of a closed tank, at rest with its surface "
            "at mean_depth + wave_amplitude cos(pi x / tank_length); porous_box: a periodic channel filled with a "
            "uniform porous medium; "
            "uniform_channel: the periodic open channel over a porous bed, whose 1D model `gravelsph column` solves; "
            "open_channel: the paper's flume of length 8 H_t_in with the porous inflow and the imaginary-wall "
            "outflow (Sections 4-5); taylor_green: the decaying vortex on a square periodic in x and z, without "
-           "walls)");
+           "walls; shapes: an open-topped tank holding the fluid blocks, wall bodies and porous zones of "
+           "`geometry.regions`)");
   s.integer("geometry.wall_layers", 3, "-", "layers of wall particles (3 cover the support 2h = 2.4 l0)",
             Range{}.at_least(1).at_most(10));
   const std::vector<std::string> dam{"dam_break"}, still{"still_water"}, wave{"standing_wave"},
-      tanks{"dam_break", "still_water", "standing_wave"}, channel{"poiseuille", "porous_box"},
+      tanks{"dam_break", "still_water", "standing_wave", "shapes"}, channel{"poiseuille", "porous_box"},
       periodic{"poiseuille", "porous_box", "uniform_channel"};
   s.real("geometry.column_width", 0.05715, "m", "width a of the water column (Martin & Moyce 1952: 2.25 in)",
          Range{}.above(0))
@@ -73,6 +75,17 @@ void geometry_section(config::Schema& s) {
   s.real("geometry.length_factor", 8.0, "-", "length X_out - X_in of the open channel over H_t_in (paper: 8)",
          Range{}.above(1))
       .when("geometry.type", std::vector<std::string>{"open_channel"});
+  s.tables("geometry.regions",
+           "the regions of the tank, each a table ([[geometry.regions]]) with its kind and outline "
+           "(docs/shapes.md). Fluid fills the tank's lattice at the points whose cell centre half a spacing below "
+           "and left lies inside, so that an outline on the lattice holds its area's mass, with hydrostatic "
+           "pressure below its own free surface (half a spacing above its top row); a porous zone's porosity "
+           "field and its own lattice of spacing l0 / sqrt(phi) cover its outline moved by the same half spacing "
+           "up and right, its water at the reference density. Porosity is 1 outside the zones (the first zone "
+           "listed holds a point), with each zone's drag of Eq. (6) inside. Wall bodies are wall_layers thick "
+           "inside their outline and may not overlap. Every region lies inside the tank",
+           region_fields())
+      .when("geometry.type", std::vector<std::string>{"shapes"});
 }
 
 const std::vector<std::string> porous_bed{"uniform_channel", "open_channel"},
@@ -237,11 +250,13 @@ void numerics_section(config::Schema& s) {
   s.real("numerics.particle_spacing", std::nullopt, "m", "clear-water particle spacing l0", Range{}.above(0));
   s.real("numerics.smoothing_ratio", 1.2, "-", "smoothing length over particle spacing, h / l0",
          Range{}.at_least(1.0).at_most(3.0));
+  std::vector<std::string> porous_layouts = porous_media;
+  porous_layouts.emplace_back("shapes");
   s.string("numerics.smoothing_in_porous_media", "scaled", {"scaled", "fixed"},
            "scaled: a fluid particle's smoothing length is h / sqrt(phi), so that it keeps its neighbours as "
            "the particles space out to l0 / sqrt(phi) (a pair uses the mean of its two); fixed: h everywhere, "
            "as the paper states (docs/model-choices.md)")
-      .when("geometry.type", porous_media);
+      .when("geometry.type", porous_layouts);
   s.string("numerics.kernel", "cubic_spline", {"cubic_spline", "wendland_c2"},
            "smoothing kernel (cubic spline of Monaghan & Lattanzio 1985, or Wendland C2)");
   s.real("numerics.end_time", std::nullopt, "s", "simulated time to run to", Range{}.above(0));

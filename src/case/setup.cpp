@@ -6,15 +6,17 @@
 #include <optional>
 #include <stdexcept>
 
-#include "observers/dam_break.hpp"
-#include "observers/open_channel_series.hpp"
-#include "observers/standing_wave.hpp"
-#include "sim/styles.hpp"
 #include "case/bed_setup.hpp"
+#include "case/shapes_setup.hpp"
 #include "case/validation.hpp"
 #include "column/column_model.hpp"
 #include "geometry/layouts.hpp"
 #include "geometry/open_channel.hpp"
+#include "geometry/shapes_layout.hpp"
+#include "observers/dam_break.hpp"
+#include "observers/open_channel_series.hpp"
+#include "observers/standing_wave.hpp"
+#include "sim/styles.hpp"
 
 namespace gs {
 
@@ -37,6 +39,7 @@ namespace {
 double largest_smoothing_scale(const config::CaseFile& c) {
   if (!c.applies("numerics.smoothing_in_porous_media") || c.string("numerics.smoothing_in_porous_media") != "scaled")
     return 1.0;
+  if (c.string("geometry.type") == "shapes") return 1.0 / std::sqrt(smallest_zone_porosity(c));
   return 1.0 / std::sqrt(c.real("bed.porosity"));
 }
 
@@ -99,6 +102,9 @@ void check_consistency(const config::CaseFile& c) {
       errors.push_back(c.locate("geometry.column_width", fmt::format("{:.6g} m leaves no room in a tank {:.6g} m long",
                                                                      c.real("geometry.column_width"), L)));
     area = (L + 2.0 * layers * l0) * (H + layers * l0);
+  } else if (type == "shapes") {
+    area = (c.real("geometry.tank_length") + 2.0 * layers * l0) * (c.real("geometry.tank_height") + layers * l0) /
+           smallest_zone_porosity(c);
   } else if (type == "uniform_channel") {
     area = c.real("geometry.channel_length") *
            (c.real("flow.water_surface") - c.real("bed.trough") + c.real("bed.porous_thickness") + layers * l0);
@@ -153,9 +159,11 @@ OpenChannelSpec open_channel_spec(const config::CaseFile& c, const BedClosures& 
 namespace {
 
 Layout build_layout(const config::CaseFile& c, const FluidProperties& fluid, double l0,
-                    const std::optional<BedClosures>& bed, const std::optional<PorousMedium>& medium) {
+                    const std::optional<BedClosures>& bed, const std::optional<PorousMedium>& medium,
+                    const std::optional<ShapesCase>& shapes) {
   const WallSpec walls{l0, static_cast<int>(c.integer("geometry.wall_layers"))};
   const std::string& type = c.string("geometry.type");
+  if (type == "shapes") return shapes_layout(shapes->spec, walls, fluid);
   if (type == "dam_break")
     return dam_break_layout({c.real("geometry.column_width"), c.real("geometry.column_height"),
                              c.real("geometry.tank_length"), c.real("geometry.tank_height")},
@@ -211,7 +219,12 @@ CaseSetup set_up(const config::CaseFile& c) {
   } else if (type == "porous_box") {
     medium = PorousMedium::uniform(c.real("bed.porosity"), drag_law(c));
   }
-  Layout layout = build_layout(c, fluid, l0, bed, medium);
+  std::optional<ShapesCase> shapes;
+  if (type == "shapes") {
+    shapes = shapes_case(c);
+    medium = shapes->medium;
+  }
+  Layout layout = build_layout(c, fluid, l0, bed, medium, shapes);
 
   Discretisation disc;
   disc.l0 = l0;

@@ -102,6 +102,8 @@ std::string_view expected_kind(Type type) {
       return "a list of [x, z] points";
     case Type::RealArray:
       return "an array of real numbers";
+    case Type::Tables:
+      return "an array of tables";
   }
   return "?";
 }
@@ -156,6 +158,8 @@ class Converter {
         return to_points(node);
       case Type::RealArray:
         return to_real_array(node);
+      case Type::Tables:
+        break;  // Loader::accept_tables
     }
     return std::nullopt;
   }
@@ -263,11 +267,85 @@ class Converter {
   std::vector<Diagnostic>& diags_;
 };
 
+}  // namespace
+
+// Fills a Table from one TOML table against the fields of its parameter, reporting every problem.
+struct TableBuilder {
+  static std::optional<Table> build(const ParamSpec& spec, const toml::node& node, std::size_t number,
+                                    const Origin& origin, std::vector<Diagnostic>& diags);
+};
+
+std::optional<Table> TableBuilder::build(const ParamSpec& spec, const toml::node& node, std::size_t number,
+                                         const Origin& origin, std::vector<Diagnostic>& diags) {
+  Table t;
+  t.number = number;
+  t.name = fmt::format("{}[{}]", spec.key, number);
+  t.at_ = diagnostic_at(origin, node.source(), t.name, "");
+  const auto* table = node.as_table();
+  if (!table) {
+    diags.push_back(
+        diagnostic_at(origin, node.source(), t.name, fmt::format("expected a table, got {}", node_kind(node))));
+    return std::nullopt;
+  }
+  const std::size_t errors = diags.size();
+  std::map<std::string, Value, std::less<>> given;
+  std::vector<std::string> names;
+  for (const ParamSpec& f : spec.fields) names.push_back(f.key);
+  for (auto&& [key, value] : *table) {
+    const std::string name(key.str()), full = t.name + "." + name;
+    const ParamSpec* f = find_field(spec, name);
+    if (!f) {
+      std::string message = "unknown key";
+      if (const auto i = closest(name, names)) message += fmt::format("; did you mean '{}'?", names[*i]);
+      diags.push_back(diagnostic_at(origin, key.source(), full, message + "; allowed keys: " + quoted_list(names)));
+      continue;
+    }
+    ParamSpec named = *f;
+    named.key = full;
+    if (auto v = Converter(named, origin, diags).convert(value)) given.emplace(name, std::move(*v));
+    t.given_.emplace(name, diagnostic_at(origin, key.source(), full, ""));
+  }
+  if (diags.size() > errors) return std::nullopt;
+  for (const ParamSpec& f : spec.fields) {
+    bool applies = true;
+    if (f.condition) {
+      const auto on = t.values_.find(f.condition->key);
+      applies = on != t.values_.end() && contains(f.condition->values, std::get<std::string>(on->second));
+      if (!applies && given.contains(f.key)) {
+        Diagnostic d = t.given_.at(f.key);
+        d.message = on == t.values_.end()
+                        ? fmt::format("not used because {} is not given (it applies when {})", f.condition->key,
+                                      condition_text(*f.condition))
+                        : fmt::format("not used when {} = '{}' (it applies when {})", f.condition->key,
+                                      std::get<std::string>(on->second), condition_text(*f.condition));
+        diags.push_back(std::move(d));
+      }
+    }
+    if (!applies) continue;
+    if (const auto g = given.find(f.key); g != given.end()) {
+      t.values_.emplace(f.key, g->second);
+    } else if (f.default_value) {
+      t.values_.emplace(f.key, *f.default_value);
+    } else {
+      Diagnostic d = t.at_;
+      d.key = t.name + "." + f.key;
+      d.message = "required key missing";
+      if (f.condition) d.message += fmt::format(" (needed when {})", condition_text(*f.condition));
+      diags.push_back(std::move(d));
+    }
+  }
+  if (diags.size() > errors) return std::nullopt;
+  return t;
+}
+
+namespace {
+
 // ---------------------------------------------------------------- the loader
 
 struct Resolved {
   std::map<std::string, Value, std::less<>> values;
   std::map<std::string, Diagnostic, std::less<>> given;  // where each given key was set
+  std::map<std::string, std::vector<Table>, std::less<>> tables;
 };
 
 // Whether a parameter's condition holds; unknown when it hinges on a value
@@ -290,13 +368,15 @@ class Loader {
  private:
   struct Given {
     Value value;
-    Diagnostic where;  // source and position of the key, for "not used" errors
+    Diagnostic where;           // source and position of the key, for "not used" errors
+    std::vector<Table> tables;  // of a Tables parameter
   };
 
   void read_top_level(const toml::key& key, const toml::node& node);
   void read_include(const toml::node& node);
   void read_entry(const std::string& section, const toml::key& key, const toml::node& node);
   void accept(const ParamSpec& spec, const toml::node& node, const Origin& origin, Diagnostic where);
+  std::optional<std::vector<Table>> convert_tables(const ParamSpec& spec, const toml::node& node, const Origin& origin);
   Applicability applicability(const ParamSpec& spec, const std::map<std::string, Applicability>& state,
                               const Resolved& resolved) const;
   std::string unknown_key_message(std::string_view key) const;
@@ -309,7 +389,7 @@ class Loader {
   bool syntax_ok_ = true;
   std::map<std::string, Given, std::less<>> given_;
   std::set<std::string, std::less<>> rejected_;  // keys whose given value had errors
-  std::vector<std::string> including_;            // the files whose include is being read
+  std::vector<std::string> including_;           // the files whose include is being read
 };
 
 void Loader::read_file(std::string_view text) {
@@ -382,7 +462,9 @@ void Loader::read_top_level(const toml::key& key, const toml::node& node) {
 void Loader::read_entry(const std::string& section, const toml::key& key, const toml::node& node) {
   const std::string full = section + "." + std::string(key.str());
   const ParamSpec* spec = schema_.find(full);
-  if (node.is_table() || node.is_array_of_tables()) {
+  if (spec && spec->type == Type::Tables) {
+    accept(*spec, node, file_, diagnostic_at(file_, key.source(), full, ""));
+  } else if (node.is_table() || node.is_array_of_tables()) {
     std::string message = "sections are one level deep";
     if (spec) {
       message = fmt::format("expected {}, got {}; {}", expected_kind(spec->type), node_kind(node), message);
@@ -398,14 +480,45 @@ void Loader::read_entry(const std::string& section, const toml::key& key, const 
 
 // Validates one given value; a valid one replaces any earlier value of the key.
 void Loader::accept(const ParamSpec& spec, const toml::node& node, const Origin& origin, Diagnostic where) {
+  if (spec.type == Type::Tables) {
+    if (auto tables = convert_tables(spec, node, origin)) {
+      given_.insert_or_assign(spec.key, Given{Value(false), std::move(where), std::move(*tables)});
+      rejected_.erase(spec.key);
+    } else {
+      given_.erase(spec.key);
+      rejected_.insert(spec.key);
+    }
+    return;
+  }
   auto value = Converter(spec, origin, diags).convert(node);
   if (value) {
-    given_.insert_or_assign(spec.key, Given{std::move(*value), std::move(where)});
+    given_.insert_or_assign(spec.key, Given{std::move(*value), std::move(where), {}});
     rejected_.erase(spec.key);
   } else {
     given_.erase(spec.key);
     rejected_.insert(spec.key);
   }
+}
+
+std::optional<std::vector<Table>> Loader::convert_tables(const ParamSpec& spec, const toml::node& node,
+                                                         const Origin& origin) {
+  const auto* array = node.as_array();
+  if (!array) {
+    diags.push_back(diagnostic_at(origin, node.source(), spec.key,
+                                  fmt::format("expected an array of tables ([[{}]] headers or a list of inline "
+                                              "tables), got {}",
+                                              spec.key, node_kind(node))));
+    return std::nullopt;
+  }
+  std::vector<Table> tables;
+  bool ok = true;
+  for (std::size_t i = 0; i < array->size(); ++i) {
+    auto t = TableBuilder::build(spec, (*array)[i], i + 1, origin, diags);
+    ok = ok && t.has_value();
+    if (t) tables.push_back(std::move(*t));
+  }
+  if (!ok) return std::nullopt;
+  return tables;
 }
 
 void Loader::apply_override(const std::string& override_text) {
@@ -462,7 +575,10 @@ Resolved Loader::resolve() {
       diags.push_back(std::move(d));
     }
     if (a != Applicability::Applies || rejected_.contains(spec.key)) continue;
-    if (given != given_.end()) {
+    if (spec.type == Type::Tables) {
+      resolved.tables.emplace(spec.key, given != given_.end() ? given->second.tables : std::vector<Table>{});
+      if (given != given_.end()) resolved.given.emplace(spec.key, given->second.where);
+    } else if (given != given_.end()) {
       resolved.values.emplace(spec.key, given->second.value);
       resolved.given.emplace(spec.key, given->second.where);
     } else if (spec.default_value) {
@@ -618,6 +734,7 @@ CaseFile CaseFile::parse(std::string_view text, std::string source_name, const S
   c.overrides_ = overrides;
   c.values_ = std::move(resolved.values);
   c.given_ = std::move(resolved.given);
+  c.tables_ = std::move(resolved.tables);
   return c;
 }
 
@@ -656,6 +773,48 @@ const std::vector<double>& CaseFile::real_array(std::string_view key) const {
   return std::get<std::vector<double>>(value(key, Type::RealArray));
 }
 
+const std::vector<Table>& CaseFile::tables(std::string_view key) const {
+  const ParamSpec& p = spec(key);
+  if (p.type != Type::Tables)
+    throw std::logic_error(fmt::format("parameter '{}' is of type {}, not tables", key, type_name(p.type)));
+  const auto it = tables_.find(key);
+  if (it == tables_.end()) throw std::logic_error(fmt::format("parameter '{}' does not apply to this case", key));
+  return it->second;
+}
+
+// ---------------------------------------------------------------- Table
+
+const Value& Table::value(std::string_view field) const {
+  const auto it = values_.find(field);
+  if (it == values_.end()) throw std::logic_error(fmt::format("{}.{} does not apply to this table", name, field));
+  return it->second;
+}
+
+double Table::real(std::string_view field) const { return std::get<double>(value(field)); }
+const std::string& Table::string(std::string_view field) const { return std::get<std::string>(value(field)); }
+const std::vector<Point>& Table::points(std::string_view field) const {
+  return std::get<std::vector<Point>>(value(field));
+}
+const std::vector<double>& Table::real_array(std::string_view field) const {
+  return std::get<std::vector<double>>(value(field));
+}
+bool Table::given(std::string_view field) const { return given_.contains(field); }
+bool Table::applies(std::string_view field) const { return values_.contains(field); }
+
+Diagnostic Table::locate(std::string_view field, std::string message) const {
+  const auto it = given_.find(field);
+  Diagnostic d = it != given_.end() ? it->second : at_;
+  d.key = fmt::format("{}.{}", name, field);
+  d.message = std::move(message);
+  return d;
+}
+
+std::string Table::toml() const {
+  std::vector<std::string> items;
+  for (const auto& [field, v] : values_) items.push_back(fmt::format("{} = {}", field, toml_literal(v)));
+  return fmt::format("{{ {} }}", fmt::join(items, ", "));
+}
+
 bool CaseFile::given(std::string_view key) const {
   spec(key);
   return given_.contains(key);
@@ -672,7 +831,7 @@ Diagnostic CaseFile::locate(std::string_view key, std::string message) const {
 
 bool CaseFile::applies(std::string_view key) const {
   spec(key);
-  return values_.contains(key);
+  return values_.contains(key) || tables_.contains(key);
 }
 
 std::string CaseFile::text() const {
@@ -690,6 +849,12 @@ std::string CaseFile::resolved_toml() const {
   for (const auto& section : schema_.sections()) {
     std::string lines;
     for (const auto& p : schema_.params()) {
+      if (const auto t = tables_.find(p.key); p.section() == section && t != tables_.end()) {
+        std::string items;
+        for (const Table& table : t->second) items += "  " + table.toml() + ",\n";
+        lines += fmt::format("{} = [{}{}]\n", p.name(), items.empty() ? "" : "\n", items);
+        continue;
+      }
       const auto it = values_.find(p.key);
       if (p.section() != section || it == values_.end()) continue;
       if (p.derived_when_absent && !given_.contains(p.key)) {

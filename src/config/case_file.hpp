@@ -38,6 +38,33 @@ class CaseError : public std::runtime_error {
   std::vector<Diagnostic> diagnostics;  // what() = every format() joined by '\n'
 };
 
+struct TableBuilder;
+
+// One table of a Tables parameter (Schema::tables): the values of the fields that apply to it,
+// defaults filled in, and where each given field was set.
+class Table {
+ public:
+  std::size_t number = 0;  // 1-based position in its array
+  std::string name;        // "section.key[number]", how diagnostics name it
+
+  double real(std::string_view field) const;
+  const std::string& string(std::string_view field) const;
+  const std::vector<Point>& points(std::string_view field) const;
+  const std::vector<double>& real_array(std::string_view field) const;
+  bool given(std::string_view field) const;
+  bool applies(std::string_view field) const;
+  // A diagnostic keyed "section.key[number].field", placed where the field was set, or at the table.
+  Diagnostic locate(std::string_view field, std::string message) const;
+  std::string toml() const;  // the table inline, every field that applies with its value
+
+ private:
+  friend struct TableBuilder;
+  const Value& value(std::string_view field) const;
+  Diagnostic at_;  // the table's position
+  std::map<std::string, Value, std::less<>> values_;
+  std::map<std::string, Diagnostic, std::less<>> given_;
+};
+
 class CaseFile {
  public:
   // Parses the case, applies overrides ("section.key=value", value in TOML
@@ -57,6 +84,7 @@ class CaseFile {
   const std::string& string(std::string_view key) const;
   const std::vector<Point>& points(std::string_view key) const;
   const std::vector<double>& real_array(std::string_view key) const;
+  const std::vector<Table>& tables(std::string_view key) const;
 
   bool given(std::string_view key) const;    // set in the file or an override (not just defaulted)
   bool applies(std::string_view key) const;  // its condition holds
@@ -82,8 +110,9 @@ class CaseFile {
   std::string source_;
   std::string text_;
   std::vector<std::string> overrides_;
-  std::map<std::string, Value, std::less<>> values_;      // applicable parameters only
-  std::map<std::string, Diagnostic, std::less<>> given_;  // where each given key was set
+  std::map<std::string, Value, std::less<>> values_;               // applicable parameters only
+  std::map<std::string, Diagnostic, std::less<>> given_;           // where each given key was set
+  std::map<std::string, std::vector<Table>, std::less<>> tables_;  // applicable Tables parameters
 };
 
 }  // namespace gs::config

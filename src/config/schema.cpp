@@ -102,6 +102,7 @@ std::string condition_cell(const ParamSpec& p) {
 }
 
 std::string default_cell(const ParamSpec& p) {
+  if (p.type == Type::Tables) return "none";
   return p.default_value ? fmt::format("`{}`", toml_literal(*p.default_value)) : "*required*";
 }
 
@@ -128,6 +129,26 @@ void verify_default(const ParamSpec& p) {
 }
 
 }  // namespace
+
+// A Tables parameter's fields: their defaults, and conditions on a string field declared before.
+void verify_fields(const ParamSpec& p) {
+  for (std::size_t i = 0; i < p.fields.size(); ++i) {
+    const ParamSpec& f = p.fields[i];
+    if (f.type == Type::Tables) throw std::logic_error(fmt::format("schema key '{}': tables do not nest", p.key));
+    verify_default(f);
+    if (!f.condition) continue;
+    const auto fail = [&](std::string_view why) {
+      throw std::logic_error(
+          fmt::format("schema key '{}', field '{}': condition on '{}' {}", p.key, f.key, f.condition->key, why));
+    };
+    std::size_t j = 0;
+    while (j < i && p.fields[j].key != f.condition->key) ++j;
+    if (j == i) fail("must name a field declared earlier");
+    if (p.fields[j].type != Type::String) fail("must name a string field");
+    for (const auto& v : f.condition->values)
+      if (!p.fields[j].allowed.empty() && !contains(p.fields[j].allowed, v)) fail(fmt::format("uses '{}'", v));
+  }
+}
 
 // ---------------------------------------------------------------- ParamSpec
 
@@ -202,6 +223,33 @@ ParamSpec& Schema::real_array(std::string key, std::optional<std::vector<double>
   return p;
 }
 
+ParamSpec& Schema::tables(std::string key, std::string doc, std::vector<ParamSpec> fields) {
+  ParamSpec& p = add(std::move(key), Type::Tables, "", std::move(doc));
+  for (const ParamSpec& f : fields)
+    if (!is_bare_key(f.key)) throw std::logic_error(fmt::format("field '{}' of '{}' is not a bare key", f.key, p.key));
+  p.fields = std::move(fields);
+  return p;
+}
+
+ParamSpec field(std::string name, Type type, std::optional<Value> def, std::string unit, std::string doc, Range r,
+                std::vector<std::string> allowed) {
+  ParamSpec f;
+  f.key = std::move(name);
+  f.type = type;
+  f.default_value = std::move(def);
+  f.unit = std::move(unit);
+  f.doc = std::move(doc);
+  f.range = r;
+  f.allowed = std::move(allowed);
+  return f;
+}
+
+const ParamSpec* find_field(const ParamSpec& tables, std::string_view name) {
+  for (const ParamSpec& f : tables.fields)
+    if (f.key == name) return &f;
+  return nullptr;
+}
+
 void Schema::section_doc(std::string section, std::string doc) {
   if (!is_bare_key(section)) throw std::logic_error(fmt::format("schema section '{}' is not a bare key", section));
   note_section(section);
@@ -228,6 +276,7 @@ void Schema::verify() const {
   for (std::size_t i = 0; i < params_.size(); ++i) {
     const ParamSpec& p = params_[i];
     verify_default(p);
+    verify_fields(p);
     if (!p.condition) continue;
     const auto fail = [&p](std::string_view why) {
       throw std::logic_error(fmt::format("schema key '{}': condition on '{}' {}", p.key, p.condition->key, why));
@@ -258,6 +307,17 @@ std::string Schema::markdown() const {
                          markdown_cell(condition_cell(p)), markdown_cell(p.doc));
     }
     out += "\n";
+    for (const auto& p : params_) {
+      if (p.section() != section || p.type != Type::Tables) continue;
+      out += fmt::format("Each table of `{}` holds:\n\n", p.key);
+      out += "| key | type | default | unit | allowed / range | applies when | description |\n";
+      out += "|---|---|---|---|---|---|---|\n";
+      for (const auto& f : p.fields)
+        out += fmt::format("| `{}` | {} | {} | {} | {} | {} | {} |\n", f.key, type_name(f.type),
+                           markdown_cell(default_cell(f)), markdown_cell(f.unit), markdown_cell(allowed_cell(f)),
+                           markdown_cell(condition_cell(f)), markdown_cell(f.doc));
+      out += "\n";
+    }
   }
   return out;
 }
@@ -278,6 +338,8 @@ std::string_view type_name(Type type) {
       return "points [[x, z], ...]";
     case Type::RealArray:
       return "real array";
+    case Type::Tables:
+      return "array of tables";
   }
   return "?";
 }

@@ -15,11 +15,20 @@
 
 namespace gs::config {
 
-enum class Type { Real, Integer, Boolean, String, Points /* array of [x, z] pairs of reals */, RealArray };
+enum class Type {
+  Real,
+  Integer,
+  Boolean,
+  String,
+  Points /* array of [x, z] pairs of reals */,
+  RealArray,
+  Tables /* array of tables, each checked against the parameter's fields */
+};
 
 using Point = std::array<double, 2>;  // [x, z]
 
-// Alternatives in the order of Type: Real, Integer, Boolean, String, Points, RealArray.
+// Alternatives in the order of Type: Real, Integer, Boolean, String, Points, RealArray (the tables of
+// a Tables parameter are held apart, as config::Table).
 using Value = std::variant<double, std::int64_t, bool, std::string, std::vector<Point>, std::vector<double>>;
 
 // Numeric bounds for Real / Integer values and RealArray elements; no bound = unbounded.
@@ -67,6 +76,9 @@ struct ParamSpec {
   // Its default stands for "derived when not given" (the set-up checks CaseFile::given): a resolved
   // listing leaves it out unless given, so that reading the listing back derives it again.
   bool derived_when_absent = false;
+  // Tables: the keys each table may hold, named without a section; a field's condition names another
+  // field of the same table, declared before it. A Tables parameter defaults to no tables.
+  std::vector<ParamSpec> fields;
 
   // Makes the parameter conditional; the condition key must be a String
   // parameter declared earlier. Returns *this for chaining.
@@ -92,6 +104,7 @@ class Schema {
   ParamSpec& points(std::string key, std::string unit, std::string doc);  // default: empty list
   ParamSpec& real_array(std::string key, std::optional<std::vector<double>> def, std::string unit, std::string doc,
                         Range r = {});
+  ParamSpec& tables(std::string key, std::string doc, std::vector<ParamSpec> fields);
 
   void section_doc(std::string section, std::string doc);  // paragraph shown above the section's table
   // A section of a part this build leaves out (a scheme not compiled in): a case file may hold it, and
@@ -122,6 +135,11 @@ class Schema {
   std::vector<std::string> sections_, absent_sections_;
   std::map<std::string, std::string, std::less<>> section_docs_;
 };
+
+// One field of the tables of a Tables parameter (Schema::tables); no default = required when it applies.
+ParamSpec field(std::string name, Type type, std::optional<Value> def, std::string unit, std::string doc, Range r = {},
+                std::vector<std::string> allowed = {});
+const ParamSpec* find_field(const ParamSpec& tables, std::string_view name);
 
 // Helpers shared by the schema and the case-file validator.
 std::string_view type_name(Type type);         // "real", "integer", ... as shown in the docs
