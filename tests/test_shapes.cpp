@@ -229,3 +229,22 @@ TEST(PorousZones, PorosityAndDragFollowTheZones) {
   EXPECT_EQ(medium.drag(0.7, 0.1, 1.0).kd, 0.0);
   EXPECT_FALSE(medium.vertical_skeleton_force());
 }
+
+// The zone's rows fit each of its columns, so that a flooded zone's free surface is level with the
+// clear water's: every particle of the tank starts hydrostatic below the same level.
+TEST(ShapesLayout, AFloodedZoneStartsHydrostaticBelowTheClearWatersLevel) {
+  gs::ShapesSpec s{0.4,
+                   0.3,
+                   {{gs::Polygon::rectangle({0.0, 0.0}, {0.4, 0.2}), {0.0, 0.0}}},
+                   {},
+                   {{gs::Polygon::rectangle({0.14, 0.0}, {0.26, 0.3}), 0.49}}};
+  const auto layout = gs::shapes_layout(s, {l0, 3}, still_fluid());
+  const auto& ps = layout.particles;
+  int zone = 0;
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    if (ps.kind[i] != gs::Kind::Fluid) continue;
+    zone += ps.phi[i] < 1.0;
+    EXPECT_NEAR(ps.p[i], rho0 * g * (0.2 + 0.5 * l0 - ps.z[i]), 1e-6) << "at (" << ps.x[i] << ", " << ps.z[i] << ")";
+  }
+  EXPECT_GT(zone, 0);
+}

@@ -64,3 +64,14 @@ TEST(VerificationLiuPorousDamBreak, WcsphFreeSurfaceFollowsTheMeasuredProfiles) 
     EXPECT_LT(r.rms[k], 0.025) << "t = " << times[k] << " s";
   }
 }
+
+// The mesh projection of the incompressible scheme, whose mesh takes its porosity from the same
+// particles: within 0.025 m at every time too.
+TEST(VerificationIsphLiuPorousDamBreak, FreeSurfaceFollowsTheMeasuredProfiles) {
+  const Profiles r = run("isph");
+  report("ISPH", r);
+  for (std::size_t k = 0; k < times.size(); ++k) {
+    ASSERT_GE(r.rms[k], 0.0) << "no state at t = " << times[k];
+    EXPECT_LT(r.rms[k], 0.025) << "t = " << times[k] << " s";
+  }
+}
