@@ -10,6 +10,7 @@
 #include <tuple>
 
 #include "geometry/tank_walls.hpp"
+#include "io/counted.hpp"
 
 namespace gs {
 
@@ -48,8 +49,10 @@ class Builder {
     set_pressure_and_velocity(out);
     out.particles = std::move(ps_);
     out.domain = Domain{};
-    out.description = fmt::format("shapes: tank {:.4g} m x {:.4g} m, {} fluid blocks, {} wall bodies, {} porous zones",
-                                  s_.tank_length, s_.tank_height, s_.fluid.size(), s_.walls.size(), s_.porous.size());
+    out.description = fmt::format("shapes: tank {:.4g} m x {:.4g} m, {}, {}, {}", s_.tank_length, s_.tank_height,
+                                  io::counted(s_.fluid.size(), "fluid block"),
+                                  io::counted(s_.walls.size(), "wall body", "wall bodies"),
+                                  io::counted(s_.porous.size(), "porous zone"));
     return out;
   }
 
