@@ -14,7 +14,7 @@ if [ ! -x "$reference" ] || [ "$yardstick" -nt "$reference" ]; then
 fi
 export OMP_WAIT_POLICY=active
 
-field() { sed -n "s/.*$1=\([^ ]*\).*/\1/p" | tail -1; }
+field() { sed -n "s|.*$1=\([^ ]*\).*|\1|p" | tail -1; }
 reference_rate() { OMP_NUM_THREADS=$1 "$reference" 250 400 50 | field particle-steps/s; }
 
 rows=()

@@ -30,7 +30,7 @@ class PetscSolver final : public LinearSolver {
     PC pc = nullptr;
     petsc_check(KSPGetPC(ksp_, &pc), "KSPGetPC");
     petsc_check(PCSetType(pc, PCHYPRE),
-                "PCSetType");  // BoomerAMG: 1.7 times faster than GAMG here (docs/performance.md)
+                "PCSetType");  // BoomerAMG: about half GAMG's CG iterations here (docs/performance.md)
     petsc_check(KSPSetTolerances(ksp_, 1e-10, 1e-50, PETSC_DEFAULT, 10000), "KSPSetTolerances");
     // The tolerance applies to the true residual, |b - A p| / |b|, as CHOLMOD's figure does.
     petsc_check(KSPSetNormType(ksp_, KSP_NORM_UNPRECONDITIONED), "KSPSetNormType");
