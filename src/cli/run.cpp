@@ -51,9 +51,8 @@ std::string summary_toml(const RunSummary& r, const PressureScheme& scheme, int 
   return fmt::format(
       "# What the run measured about itself.\nscheme = \"{}\"\n{}\nthreads = {}\nsteps = {}\nend_time = {:.9g}\n"
       "wall_seconds = {:.4f}\nparticles = {}\nparticle_steps_per_second = {:.6g}\nmax_density_variation = {:.6g}\n"
-      "max_wall_density_variation = {:.6g}\nmin_time_step = {:.6g}\nmax_time_step = {:.6g}\nneighbour_builds = "
-      "{}\nbytes_per_particle = {}\n"
-      "interrupted = {}\n",
+      "max_wall_density_variation = {:.6g}\nmin_time_step = {:.6g}\nmax_time_step = {:.6g}\n"
+      "neighbour_builds = {}\nbytes_per_particle = {}\ninterrupted = {}\n",
       scheme.name(), scheme.summary_toml(), threads, r.steps, r.end_time, r.wall_seconds, r.particles,
       r.particle_steps_per_second, r.max_density_variation, r.max_wall_density_variation, r.min_dt, r.max_dt,
       r.neighbour_builds, r.bytes_per_particle, r.interrupted);
