@@ -55,7 +55,7 @@ void report(const char* scheme, const Profiles& r) {
 }  // namespace
 
 // Within 0.025 m at every time: the target for this case, above what l0 = 10 mm gives with a margin
-// (docs/verification.md).
+// (docs/verification-porous-zones.md).
 TEST(VerificationLiuPorousDamBreak, WcsphFreeSurfaceFollowsTheMeasuredProfiles) {
   const Profiles r = run("wcsph");
   report("WCSPH", r);

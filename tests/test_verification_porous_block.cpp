@@ -1,7 +1,7 @@
 // Still water through a porous block with vertical faces (cases/porous_block_still_water.toml at
 // l0 = 10 mm): once settled, the pressure is hydrostatic inside the block and beside it, and particles
 // stay near their side of the block's faces. The faces are not still: the particles next to them move
-// and some pass a face by about a spacing (docs/verification.md, "Still water through a porous block"),
+// and some pass a face by about a spacing (docs/verification-porous-zones.md, "Still water through a porous block"),
 // so that the tolerances are those measured, with a margin, not the still-water tank's.
 #include <gtest/gtest.h>
 
