@@ -12,10 +12,12 @@ usage: liu_free_surface.py RUN_DIR [L0]
 import pathlib
 import sys
 
-import h5py
 import numpy as np
 
 HERE = pathlib.Path(__file__).resolve().parent
+sys.path.insert(0, str(HERE.parent / "python"))
+import gravelsph  # noqa: E402
+
 DATA = HERE.parent / "data" / "reference" / "liu1999_lin1998_porous_dambreak_free_surface_olaflow.csv"
 TANK = 0.89
 TIMES = (0.35, 0.75, 1.15, 1.55, 1.95)
@@ -26,11 +28,9 @@ def main():
     l0 = float(sys.argv[2]) if len(sys.argv) > 2 else 0.01
     measured = np.loadtxt(DATA, delimiter=",", comments="#", skiprows=4)
     snapshots = {}
-    for path in sorted(run.glob("particles_*.h5")):
-        with h5py.File(path, "r") as f:
-            fluid = f["kind"][()] == 0
-            position = f["position"][()][fluid]
-            snapshots[round(float(f.attrs["time"]), 2)] = (position[:, 0], position[:, -1])
+    for snap in gravelsph.load_run(run).snapshots:
+        fluid = snap["kind"] == 0
+        snapshots[round(float(snap.time), 2)] = (snap.x[fluid], snap.z[fluid])
 
     def surface(x, z, at):
         near = np.abs(x - at) < 0.75 * l0

@@ -11,6 +11,7 @@
 #include "case/bed_setup.hpp"
 #include "case/case_schema.hpp"
 #include "case/column_fit.hpp"
+#include "case/setup.hpp"
 #include "case_runner.hpp"
 #include "column/column_model.hpp"
 

@@ -46,10 +46,14 @@ Profiles run(const std::string& scheme) {
   return r;
 }
 
-void report(const char* scheme, const Profiles& r) {
-  for (std::size_t k = 0; k < times.size(); ++k)
+// Prints each time's error and checks it against the target (0.025 m).
+void expect_within_target(const char* scheme, const Profiles& r) {
+  for (std::size_t k = 0; k < times.size(); ++k) {
     std::printf("Liu et al. porous dam break, %s, l0 = 10 mm: t = %.2f s, RMS surface error %.4f m\n", scheme, times[k],
                 r.rms[k]);
+    ASSERT_GE(r.rms[k], 0.0) << "no state at t = " << times[k];
+    EXPECT_LT(r.rms[k], 0.025) << "t = " << times[k] << " s";
+  }
 }
 
 }  // namespace
@@ -57,21 +61,11 @@ void report(const char* scheme, const Profiles& r) {
 // Within 0.025 m at every time: the target for this case, above what l0 = 10 mm gives with a margin
 // (docs/verification-porous-zones.md).
 TEST(VerificationLiuPorousDamBreak, WcsphFreeSurfaceFollowsTheMeasuredProfiles) {
-  const Profiles r = run("wcsph");
-  report("WCSPH", r);
-  for (std::size_t k = 0; k < times.size(); ++k) {
-    ASSERT_GE(r.rms[k], 0.0) << "no state at t = " << times[k];
-    EXPECT_LT(r.rms[k], 0.025) << "t = " << times[k] << " s";
-  }
+  expect_within_target("WCSPH", run("wcsph"));
 }
 
 // The mesh projection of the incompressible scheme, whose mesh takes its porosity from the same
 // particles: within 0.025 m at every time too.
 TEST(VerificationIsphLiuPorousDamBreak, FreeSurfaceFollowsTheMeasuredProfiles) {
-  const Profiles r = run("isph");
-  report("ISPH", r);
-  for (std::size_t k = 0; k < times.size(); ++k) {
-    ASSERT_GE(r.rms[k], 0.0) << "no state at t = " << times[k];
-    EXPECT_LT(r.rms[k], 0.025) << "t = " << times[k] << " s";
-  }
+  expect_within_target("ISPH", run("isph"));
 }

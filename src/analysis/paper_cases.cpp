@@ -5,6 +5,8 @@
 #include <array>
 #include <cmath>
 
+#include "case/setup.hpp"
+
 namespace gs {
 
 namespace {
@@ -35,7 +37,7 @@ PhysicalInputs physical_inputs(const config::CaseFile& c) {
   in.z_t = c.real("bed.trough");
   in.z_c = c.real("bed.crest");
   in.bed_slope = c.real("fluid.bed_slope");
-  in.unit_discharge = c.real("flow.discharge") / c.real("flow.flume_width");
+  in.unit_discharge = case_unit_discharge(c);
   in.z_ws = c.real("flow.water_surface");
   return in;
 }

@@ -9,6 +9,7 @@
 
 #include "case/bed_setup.hpp"
 #include "case/case_schema.hpp"
+#include "case/setup.hpp"
 #include "column/column_model.hpp"
 
 namespace gs {
@@ -45,8 +46,6 @@ std::vector<double> samples(const config::Range& r, double value) {
 }
 
 }  // namespace
-
-double case_unit_discharge(const config::CaseFile& c) { return c.real("flow.discharge") / c.real("flow.flume_width"); }
 
 ColumnFitResult fit_column_parameter(const std::string& file, const std::vector<std::string>& overrides,
                                      const std::string& key, double discharge) {

@@ -27,7 +27,4 @@ struct ColumnFitResult {
 ColumnFitResult fit_column_parameter(const std::string& file, const std::vector<std::string>& overrides,
                                      const std::string& key, double discharge = 0.0);
 
-// The case's q = flow.discharge / flow.flume_width (m^2/s).
-double case_unit_discharge(const config::CaseFile& c);
-
 }  // namespace gs

@@ -139,13 +139,15 @@ void check_consistency(const config::CaseFile& c) {
 
 }  // namespace
 
+double case_unit_discharge(const config::CaseFile& c) { return c.real("flow.discharge") / c.real("flow.flume_width"); }
+
 OpenChannelSpec open_channel_spec(const config::CaseFile& c, const BedClosures& bed) {
   OpenChannelSpec s;
   s.z_b = bed.z_b;
   s.z_t = bed.z_t();
   s.z_c = bed.z_c();
   s.z_ws = c.real("flow.water_surface");
-  s.discharge = c.real("flow.discharge") / c.real("flow.flume_width");
+  s.discharge = case_unit_discharge(c);
   s.inflow_porosity = c.real("inflow.porosity");
   s.inflow_depth_factor = c.real("inflow.depth_factor");
   s.inflow_layers = static_cast<int>(c.integer("inflow.layers"));

@@ -33,6 +33,9 @@ CaseSetup set_up(const config::CaseFile& c);
 
 FluidProperties fluid_properties(const config::CaseFile& c);
 
+// The case's discharge per unit width q = flow.discharge / flow.flume_width (m^2/s).
+double case_unit_discharge(const config::CaseFile& c);
+
 // The open channel's levels, discharge and proportions from [bed], [flow], [inflow], [geometry] and
 // [analysis] (geometry.type = "open_channel").
 OpenChannelSpec open_channel_spec(const config::CaseFile& c, const BedClosures& bed);

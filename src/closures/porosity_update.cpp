@@ -13,9 +13,9 @@ void update_porosity_and_drag(ParticleSet& ps, const PorousMedium& medium, std::
       drag[i] = 0.0;
       continue;
     }
-    ps.phi[i] = medium.porosity(ps.x[i], ps.z[i]);
-    const auto k = medium.drag(ps.x[i], ps.z[i], ps.phi[i]);
-    drag[i] = k.kv + k.kd * std::hypot(ps.u[i], ps.w[i]);
+    const PorousMedium::Local local = medium.at(ps.x[i], ps.z[i]);
+    ps.phi[i] = local.phi;
+    drag[i] = local.drag.kv + local.drag.kd * std::hypot(ps.u[i], ps.w[i]);
   }
 }
 

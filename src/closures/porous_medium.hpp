@@ -80,6 +80,19 @@ class PorousMedium {
     return drag_.coefficients(phi, roughness);
   }
   [[nodiscard]] const DragLaw& drag_law() const { return drag_; }
+  // The porosity at (x, z) and the drag coefficients there, with one search of the zones.
+  struct Local {
+    double phi;
+    DragLaw::Coefficients drag;
+  };
+  [[nodiscard]] Local at(double x, double z) const {
+    if (!zones_.empty()) {
+      const Zone* zone = zone_at(x, z);
+      return zone ? Local{zone->phi, zone->drag.coefficients(zone->phi, false)} : Local{1.0, {0.0, 0.0}};
+    }
+    const double phi = porosity(x, z);
+    return {phi, drag(x, z, phi)};
+  }
   [[nodiscard]] bool vertical_skeleton_force() const { return vertical_skeleton_force_; }
 
  private:
