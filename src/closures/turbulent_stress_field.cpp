@@ -20,20 +20,28 @@ void TurbulentStressField::finish_sweep(const ParticleSet& ps, const TurbulenceC
 
 void TurbulentStressField::permute(const std::vector<std::uint32_t>& order) {
   if (tau_.empty()) return;
-  scratch_.resize(order.size());
-  for (std::size_t i = 0; i < order.size(); ++i) scratch_[i] = order[i] < tau_.size() ? tau_[order[i]] : Stress{};
-  tau_.swap(scratch_);
+  // One component at a time through a column of doubles: a pass reads only the component it writes.
+  const std::size_t old_size = tau_.size(), m = order.size();
+  if (m > column_.capacity()) column_.reserve(m + m / 16);
+  column_.resize(m);
+  if (m > tau_.capacity()) tau_.reserve(m + m / 16);
+  tau_.resize(std::max(old_size, m), Stress{0.0, 0.0, 0.0});
+  for (double Stress::*c : {&Stress::xx, &Stress::xz, &Stress::zz}) {
+    for (std::size_t i = 0; i < m; ++i) column_[i] = order[i] < old_size ? tau_[order[i]].*c : 0.0;
+    for (std::size_t i = 0; i < m; ++i) tau_[i].*c = column_[i];
+  }
+  tau_.resize(m);
 }
 
 void TurbulentStressField::add_snapshot_field(std::size_t n, std::vector<io::ScalarField>& fields) {
-  shear_out_.assign(n, 0.0);
-  for (std::size_t i = 0; i < std::min(tau_.size(), n); ++i) shear_out_[i] = -tau_[i].xz;
-  fields.push_back({"modelled_shear_stress", "Pa", shear_out_});
+  column_.assign(n, 0.0);
+  for (std::size_t i = 0; i < std::min(tau_.size(), n); ++i) column_[i] = -tau_[i].xz;
+  fields.push_back({"modelled_shear_stress", "Pa", column_});
 }
 
 std::size_t TurbulentStressField::bytes() const {
-  return (tau_.capacity() + scratch_.capacity()) * sizeof(Stress) + grad_.capacity() * sizeof(VelocityGradient) +
-         shear_out_.capacity() * sizeof(double);
+  return tau_.capacity() * sizeof(Stress) + grad_.capacity() * sizeof(VelocityGradient) +
+         column_.capacity() * sizeof(double);
 }
 
 void TurbulentStressField::save(io::CheckpointWriter& w) const {

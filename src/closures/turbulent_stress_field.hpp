@@ -33,9 +33,9 @@ class TurbulentStressField {
   void load(const io::CheckpointReader& r);
 
  private:
-  std::vector<Stress> tau_, scratch_;  // paper's sign (sph_terms.hpp)
+  std::vector<Stress> tau_;  // paper's sign (sph_terms.hpp)
   std::vector<VelocityGradient> grad_;
-  std::vector<double> shear_out_;
+  std::vector<double> column_;  // one double a particle: the snapshot's shear stress, and permute's scratch
 };
 
 }  // namespace gs
