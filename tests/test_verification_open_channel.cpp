@@ -79,8 +79,8 @@ const OpenChannelRun& isph_channel() {
 // At 20 mm the section X_m holds about ten particles in the depth, and the 5 s block means at X_m of a flow that
 // no longer drifts still move by more than the paper's 2 % in some realisations (docs/verification.md, "Open
 // channel B1-Q90", gives the spread over realisations of the same case). The test bounds the last block's changes
-// by 6 %, above that spread and below the change while the wall still moves; the wall has frozen before the
-// window, so that the window holds one outlet.
+// by 6 %, above that spread; a flume still filling or draining changes by more (its first blocks by over 10 %).
+// The wall has frozen before the window, so that the window holds one outlet.
 TEST(VerificationOpenChannel, ReachesASteadyStateOnceTheOutletWallFreezes) {
   const auto& a = channel().analysis;
   std::printf("steady from t = %.3g s; last 5 s changes: depth %.3g %%, depth-averaged velocity %.3g %%; H_ow %.4f m\n",

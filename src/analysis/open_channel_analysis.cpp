@@ -17,6 +17,7 @@
 #include "case/setup.hpp"
 #include "column/column_model.hpp"
 #include "io/csv_writer.hpp"
+#include "analysis/steadiness.hpp"
 #include "io/hdf5_read.hpp"
 #include "io/output_file.hpp"
 
@@ -27,8 +28,7 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
-constexpr double steady_tolerance = 0.02;  // Section 5.1: changes and differences under 2 %
-constexpr double steady_span = 5.0;        // s over which a change is measured
+constexpr double uniformity_tolerance = 0.02;  // Section 5.1: depth-averaged velocities within 2 %
 
 struct SnapshotData {
   double time = 0.0;
@@ -107,37 +107,6 @@ double interpolate(const std::vector<double>& z, const std::vector<double>& v, d
   if (k == 0) return v.front();
   const double s = (at - z[k - 1]) / (z[k] - z[k - 1]);
   return v[k - 1] + s * (v[k] - v[k - 1]);
-}
-
-// Steadiness: the series averaged over consecutive blocks of steady_span seconds; the flow is steady
-// from the start of the first block after which every block's mean differs from the one before by
-// less than the tolerance, in both series. last_a, last_b: the last block's relative changes.
-double steady_from(const std::vector<double>& t, const std::vector<double>& a, const std::vector<double>& b,
-                   double& last_a, double& last_b) {
-  std::vector<double> start, mean_a, mean_b;
-  for (std::size_t k = 0; k < t.size();) {
-    const double t0 = t[k];
-    double sa = 0.0, sb = 0.0;
-    int n = 0;
-    for (; k < t.size() && t[k] < t0 + steady_span - 1e-9; ++k, ++n) {
-      sa += a[k];
-      sb += b[k];
-    }
-    start.push_back(t0);
-    mean_a.push_back(sa / n);
-    mean_b.push_back(sb / n);
-  }
-  double from = -1.0;
-  last_a = last_b = nan;
-  for (std::size_t k = 1; k < start.size(); ++k) {
-    last_a = std::abs(mean_a[k] - mean_a[k - 1]) / std::abs(mean_a[k - 1]);
-    last_b = std::abs(mean_b[k] - mean_b[k - 1]) / std::abs(mean_b[k - 1]);
-    if (!(last_a < steady_tolerance && last_b < steady_tolerance))
-      from = -1.0;
-    else if (from < 0.0)
-      from = start[k - 1];
-  }
-  return from;
 }
 
 }  // namespace
@@ -296,7 +265,10 @@ OpenChannelAnalysis analyse_open_channel(const fs::path& run, const OpenChannelA
                     run.string(), a.window_start, a.window_end, a.time.back()));
 
   // Steadiness and uniformity.
-  a.steady_from = steady_from(a.time, a.depth_series, a.ubar_series, a.depth_change, a.velocity_change);
+  const BlockSteadiness st = block_steadiness(a.time, a.depth_series, a.ubar_series);
+  a.steady_from = st.from;
+  a.depth_change = st.last_change_a;
+  a.velocity_change = st.last_change_b;
   a.flow_steady = a.steady_from >= 0.0 && a.steady_from <= a.window_start + 1e-9;
   a.ubar_x_l = mean(ubar_window[0]);
   a.ubar_x_m = mean(ubar_window[1]);
@@ -304,7 +276,7 @@ OpenChannelAnalysis analyse_open_channel(const fs::path& run, const OpenChannelA
   const double ubar = (a.ubar_x_l + a.ubar_x_m + a.ubar_x_r) / 3.0;
   a.uniformity = std::max({std::abs(a.ubar_x_l - ubar), std::abs(a.ubar_x_m - ubar), std::abs(a.ubar_x_r - ubar)}) /
                  std::abs(ubar);
-  a.uniform = a.uniformity < steady_tolerance;
+  a.uniform = a.uniformity < uniformity_tolerance;
 
   // Time-averaged profiles at X_m: nodes wet in every window snapshot.
   const double n = a.snapshots;
@@ -535,7 +507,7 @@ std::string describe(const OpenChannelAnalysis& a) {
   std::string s = fmt::format("{} ({}), window {:g} to {:g} s ({} snapshots)\n", a.case_name, a.scheme, a.window_start,
                               a.window_end, a.snapshots);
   const std::string since = a.steady_from >= 0.0 ? fmt::format("steady from t = {:.3g} s", a.steady_from)
-                                                 : std::string("not steady over any 5 s blocks to the end");
+                                                 : fmt::format("not steady over any {:g} s blocks to the end", block_span);
   std::string wall;
   if (!a.outlet.controlled)
     wall = fmt::format("outlet wall fixed at H_ow = {}", num(a.outlet.height_end, "m", 4));
