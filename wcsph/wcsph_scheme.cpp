@@ -9,6 +9,7 @@
 #include "sim/pair_sweep.hpp"
 #include "sim/template_switch.hpp"
 #include "wcsph/imaginary_wall_force.hpp"
+#include "wcsph/outlet_wall_pressure.hpp"
 #include "wcsph/rates.hpp"
 
 namespace gs::wcsph {
@@ -110,7 +111,10 @@ void WcsphScheme::forces(SimState& state, StepContext& ctx, int stage) {
   if (state.turbulence) ctx.stress.finish_sweep(ps, *state.turbulence);
   if (params_.hydrostatic_split_level) add_hydrostatic_force(state, ctx);
   for (const OpenBoundary& b : ctx.open_boundaries)
-    if (b.is(OpenBoundaryKind::HydrostaticPressure)) add_imaginary_wall_force(state, b, ctx.ax.data(), ctx.az.data());
+    if (b.is(OpenBoundaryKind::HydrostaticPressure)) {
+      add_imaginary_wall_force(state, b, ctx.ax.data(), ctx.az.data());
+      set_outlet_wall_pressure(state, b, eos_, drho_.data());
+    }
   rates_preset_ = false;
 }
 
