@@ -1,8 +1,8 @@
 // The open channel of case B1-Q90 (cases/b1_q90.toml at l0 = 20 mm) with the porous inflow and the imaginary-wall
-// outflow. WCSPH runs 35 s and is analysed over 30-35 s, after its outlet wall has frozen (outflow.spin_up): the flow
-// is steady within the block-to-block scatter of this resolution, the discharge through the measuring section X_m is
-// the inflow's q = Q / B_w within 5 %, and the fluid mass held equals the mass at the start plus what came in less
-// what went out, to round-off, at every diagnostics time. The incompressible scheme runs 25 s, analysed over
+// outflow. WCSPH runs 35 s and is analysed over 30-35 s, after its outlet wall has frozen (outflow.spin_up): the
+// flow is steady by the paper's 2 %, the discharge through the measuring section X_m is the inflow's q = Q / B_w
+// within 5 %, and the fluid mass held equals the mass at the start plus what came in less what went out, to
+// round-off, at every diagnostics time. The incompressible scheme runs 25 s, analysed over
 // 20-25 s: steady and uniform by the paper's 2 %, its pressure noise at most a fifth of WCSPH's (at this coarse
 // resolution), and its automatic wall makes the surface parallel to the bed.
 #include <gtest/gtest.h>
@@ -76,18 +76,16 @@ const OpenChannelRun& isph_channel() {
   return r;
 }
 
-// At 20 mm the section X_m holds about ten particles in the depth, and the 5 s block means at X_m of a flow that
-// no longer drifts still move by more than the paper's 2 % in some realisations (docs/verification.md, "Open
-// channel B1-Q90", gives the spread over realisations of the same case). The test bounds the last block's changes
-// by 6 %, above that spread; a flume still filling or draining changes by more (its first blocks by over 10 %).
-// The wall has frozen before the window, so that the window holds one outlet.
+// The window opens 5 s after the outlet wall froze, so that it holds one outlet; the spread of the last
+// changes over realisations of this case is in docs/verification.md, "Open channel B1-Q90".
 TEST(VerificationOpenChannel, ReachesASteadyStateOnceTheOutletWallFreezes) {
   const auto& a = channel().analysis;
   std::printf("steady from t = %.3g s; last 5 s changes: depth %.3g %%, depth-averaged velocity %.3g %%; H_ow %.4f m\n",
               a.steady_from, 100 * a.depth_change, 100 * a.velocity_change, a.wall_height);
   EXPECT_TRUE(a.outlet.settled);
-  EXPECT_LT(a.depth_change, 0.06);
-  EXPECT_LT(a.velocity_change, 0.06);
+  EXPECT_TRUE(a.flow_steady);  // every 5 s block from before the window on within the paper's 2 %
+  EXPECT_LT(a.depth_change, 0.02);
+  EXPECT_LT(a.velocity_change, 0.02);
 }
 
 TEST(VerificationOpenChannel, DischargeThroughTheMeasuringSectionIsTheInflows) {
