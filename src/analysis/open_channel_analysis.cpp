@@ -12,12 +12,12 @@
 
 #include "analysis/grid_average.hpp"
 #include "analysis/paper_cases.hpp"
+#include "analysis/steadiness.hpp"
 #include "case/bed_setup.hpp"
 #include "case/case_schema.hpp"
 #include "case/setup.hpp"
 #include "column/column_model.hpp"
 #include "io/csv_writer.hpp"
-#include "analysis/steadiness.hpp"
 #include "io/hdf5_read.hpp"
 #include "io/output_file.hpp"
 

@@ -11,7 +11,7 @@ inline constexpr double block_span = 5.0;           // s
 inline constexpr double steadiness_tolerance = 0.02;  // Section 5.1
 
 struct BlockSteadiness {
-  // The start of the first block after which every change is under the tolerance in both series;
+  // The start of the first block from which on every change is under the tolerance in both series;
   // -1 when the last change is not.
   double from = -1.0;
   // The last block's changes of a and of b (NaN with fewer than two blocks).
