@@ -1,6 +1,5 @@
 #include "wcsph/outlet_wall_pressure.hpp"
 
-#include <algorithm>
 #include <cmath>
 #include <type_traits>
 
@@ -34,7 +33,7 @@ void set_outlet_wall_pressure(SimState& state, const OpenBoundary& boundary, con
       });
       drho[w] = 0.0;
       if (sum_w <= 0.0) continue;
-      ps.p[w] = std::max(0.0, sum_p / sum_w);
+      ps.p[w] = sum_p / sum_w;
       ps.rho[w] = eos.density(ps.p[w]);
     }
   });

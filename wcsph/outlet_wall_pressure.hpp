@@ -4,9 +4,9 @@
 // move away: by Eq. (1) alone its density would only grow. Such a wall particle takes instead the
 // pressure of the fluid around it, carried down to its own depth (after the wall pressure of Adami, Hu &
 // Adams 2012, without their acceleration term):
-//   P_w = sum_f W_wf (P_f + rho0 |g| (z_f - z_w)) / sum_f W_wf,   at least 0,
-// with the density of Eq. (3) for that pressure and no continuity rate. Without fluid in its support it
-// keeps its pressure.
+//   P_w = sum_f W_wf (P_f + rho0 |g| (z_f - z_w)) / sum_f W_wf,
+// with the density of Eq. (3) for that pressure and no continuity rate; wcsph.clamp_wall_density applies
+// to it as to every wall when the scheme integrates. Without fluid in its support it keeps its pressure.
 #include <vector>
 
 #include "boundaries/open_boundary.hpp"

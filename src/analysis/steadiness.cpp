@@ -1,7 +1,6 @@
 #include "analysis/steadiness.hpp"
 
 #include <cmath>
-#include <limits>
 
 namespace gs {
 
@@ -22,7 +21,6 @@ BlockSteadiness block_steadiness(const std::vector<double>& t, const std::vector
     mean_b.push_back(sb / n);
   }
   BlockSteadiness s;
-  s.last_change_a = s.last_change_b = std::numeric_limits<double>::quiet_NaN();
   for (std::size_t k = 1; k < start.size(); ++k) {
     s.last_change_a = std::abs(mean_a[k] - mean_a[k - 1]) / std::abs(mean_a[k - 1]);
     s.last_change_b = std::abs(mean_b[k] - mean_b[k - 1]) / std::abs(mean_b[k - 1]);

@@ -3,6 +3,7 @@
 // changes of the water depth and of the depth-averaged velocity at X_m are under 2 %). The series are
 // averaged over consecutive blocks of block_span seconds from their first sample; a change is the
 // relative difference of a block's mean from the one before.
+#include <limits>
 #include <vector>
 
 namespace gs {
@@ -15,7 +16,7 @@ struct BlockSteadiness {
   // -1 when the last change is not.
   double from = -1.0;
   // The last block's changes of a and of b (NaN with fewer than two blocks).
-  double last_change_a = 0.0, last_change_b = 0.0;
+  double last_change_a = std::numeric_limits<double>::quiet_NaN(), last_change_b = last_change_a;
 };
 
 // a and b are sampled at the times t (increasing). A last block shorter than half the span (often the
