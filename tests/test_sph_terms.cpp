@@ -169,8 +169,11 @@ TEST(PairTerms, DensityDiffusionGivesDeltaHC0TimesTheLaplacian) {
   gs::NeighbourList nl(2 * h, 0.0);
   const gs::Domain periodic{true, 0.0, nx * l0};
   nl.build(ps, periodic);
+  using WithDiffusion = gs::wcsph::Rates<gs::Turbulence::Laminar, gs::SkeletonForce::AsPrinted, gs::KernelGradient::Plain,
+                                         gs::PressureGradient::Symmetric, gs::DensityDiffusion::Delta>;
   const auto drho =
-      sweep(nl, ps, periodic, 0.0, [&](gs::wcsph::Rates<>& group) { group.delta_h_c0 = delta * h * c0; }).drho;
+      sweep<WithDiffusion>(nl, ps, periodic, 0.0, [&](WithDiffusion& group) { group.delta_h_c0 = delta * h * c0; })
+          .drho;
   const double amplitude = delta * h * c0 * k * k * rho0 * A;
   for (std::size_t i = 0; i < ps.size(); ++i) {
     if (ps.z[i] < 4 * l0 || ps.z[i] > (nz - 4) * l0) continue;

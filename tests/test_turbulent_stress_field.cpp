@@ -20,7 +20,8 @@ TEST(TurbulentStressField, PermuteCarriesEachStressWithItsParticle) {
   field.attach(p);
   for (int i = 0; i < 4; ++i) p.tau[i] = {1.0 + i, 10.0 + i, 100.0 + i};
   // New order: old 3, old 1, a particle added since the sweep (index 4), old 0; old 2 removed.
-  field.permute({3, 1, 4, 0});
+  std::vector<double> scratch{7.0};  // what a neighbour build leaves in its column
+  field.permute({3, 1, 4, 0}, scratch);
   field.attach(p);
   const std::vector<gs::Stress> expected{{4, 13, 103}, {2, 11, 101}, {0, 0, 0}, {1, 10, 100}};
   for (std::size_t i = 0; i < expected.size(); ++i) {

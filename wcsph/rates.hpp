@@ -12,16 +12,18 @@ namespace gs::wcsph {
 
 // The variants (term_variants.hpp): the turbulence term, the skeleton share of the pressure term
 // (sph_terms.hpp, pressure_term), the kernel gradient of the viscous and stress terms and of the velocity
-// gradient, and the pressure gradient (the consistent one, corrected_pressure_term, has no skeleton
-// share).
+// gradient, the pressure gradient (the consistent one, corrected_pressure_term, has no skeleton share),
+// and density diffusion in continuity.
 template <Turbulence T = Turbulence::Laminar, SkeletonForce S = SkeletonForce::AsPrinted,
-          KernelGradient G = KernelGradient::Plain, PressureGradient P = PressureGradient::Symmetric>
+          KernelGradient G = KernelGradient::Plain, PressureGradient P = PressureGradient::Symmetric,
+          DensityDiffusion D = DensityDiffusion::Off>
 struct Rates {
   static constexpr bool consistent_pressure = P == PressureGradient::Consistent;
   static_assert(!(consistent_pressure && S == SkeletonForce::Vertical),
                 "the consistent pressure term has no skeleton share");
   static constexpr bool needs_W = false;
   static constexpr bool with_stress = T == Turbulence::SubParticleStress;
+  static constexpr bool density_diffusion = D == DensityDiffusion::Delta;
   static constexpr bool needs_correction = G == KernelGradient::Corrected || consistent_pressure;
   const ParticleSet& ps;
   double* drho;
@@ -33,7 +35,7 @@ struct Rates {
   // The pressure the pair terms use: the particles' own, or that less a hydrostatic part which the
   // scheme applies as a body force (Parameters::hydrostatic_split_level).
   const double* pressure = ps.p.data();
-  // Density diffusion between fluid particles (sph_terms.hpp): delta h c0 (0: off) and the density
+  // With DensityDiffusion::Delta, between fluid particles (sph_terms.hpp): delta h c0 and the density
   // it smooths (the scheme passes rho less its hydrostatic part).
   double delta_h_c0 = 0.0;
   const double* diffused_density = ps.rho.data();
@@ -58,10 +60,12 @@ struct Rates {
     [[maybe_unused]] CorrectedGradients g{};
     if constexpr (needs_correction) g = corrected_gradients(pr, acc.L, correction.at(pr.b));
     ScalarShare c = continuity_term(acc.A, B, pr, f);
-    if (delta_h_c0 > 0.0 && ps.kind[pr.a] == Kind::Fluid && ps.kind[pr.b] == Kind::Fluid) {
-      const ScalarShare d =
-          density_diffusion_term(acc.A, B, diffused_density[pr.a], diffused_density[pr.b], pr, f, delta_h_c0);
-      c = {c.a + d.a, c.b + d.b};
+    if constexpr (D == DensityDiffusion::Delta) {
+      if (ps.kind[pr.a] == Kind::Fluid && ps.kind[pr.b] == Kind::Fluid) {
+        const ScalarShare d =
+            density_diffusion_term(acc.A, B, diffused_density[pr.a], diffused_density[pr.b], pr, f, delta_h_c0);
+        c = {c.a + d.a, c.b + d.b};
+      }
     }
     VectorShare m;
     if constexpr (consistent_pressure)

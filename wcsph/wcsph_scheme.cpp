@@ -61,7 +61,7 @@ void WcsphScheme::sweep_pairs(SimState& state, StepContext& ctx) {
   const double h = state.discretisation.h;
   Group rates{state.particles, drho_.data(), ctx.ax.data(), ctx.az.data(), state.fluid.mu(), 0.01 * h * h};
   if (params_.hydrostatic_split_level) rates.pressure = p_pair_.data();
-  if (params_.density_diffusion > 0.0) {
+  if constexpr (Group::density_diffusion) {
     rates.delta_h_c0 = params_.density_diffusion * h * params_.c0;
     rates.diffused_density = rho_diff_.data();
   }
@@ -98,14 +98,17 @@ void WcsphScheme::forces(SimState& state, StepContext& ctx, int stage) {
   if (state.turbulence) ctx.stress.begin_sweep(ps.size());
   with_variant<Turbulence::Laminar, Turbulence::SubParticleStress>(state.turbulence.has_value(), [&](auto t) {
     with_variant<KernelGradient::Plain, KernelGradient::Corrected>(params_.kernel_gradient_correction, [&](auto g) {
-      constexpr Turbulence T = decltype(t)::value;
-      constexpr KernelGradient G = decltype(g)::value;
-      if (params_.corrected_pressure_gradient)
-        sweep_pairs<Rates<T, SkeletonForce::AsPrinted, G, PressureGradient::Consistent>>(state, ctx);
-      else
-        with_variant<SkeletonForce::AsPrinted, SkeletonForce::Vertical>(vertical, [&](auto s) {
-          sweep_pairs<Rates<T, decltype(s)::value, G, PressureGradient::Symmetric>>(state, ctx);
-        });
+      with_variant<DensityDiffusion::Off, DensityDiffusion::Delta>(params_.density_diffusion > 0.0, [&](auto d) {
+        constexpr Turbulence T = decltype(t)::value;
+        constexpr KernelGradient G = decltype(g)::value;
+        constexpr DensityDiffusion D = decltype(d)::value;
+        if (params_.corrected_pressure_gradient)
+          sweep_pairs<Rates<T, SkeletonForce::AsPrinted, G, PressureGradient::Consistent, D>>(state, ctx);
+        else
+          with_variant<SkeletonForce::AsPrinted, SkeletonForce::Vertical>(vertical, [&](auto s) {
+            sweep_pairs<Rates<T, decltype(s)::value, G, PressureGradient::Symmetric, D>>(state, ctx);
+          });
+      });
     });
   });
   if (state.turbulence) ctx.stress.finish_sweep(ps, *state.turbulence);

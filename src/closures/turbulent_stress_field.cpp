@@ -18,17 +18,17 @@ void TurbulentStressField::finish_sweep(const ParticleSet& ps, const TurbulenceC
     tau_[i] = ps.kind[i] == Kind::Fluid ? closure.stress(ps.rho[i], grad_[i], ps.z[i]) : Stress{0.0, 0.0, 0.0};
 }
 
-void TurbulentStressField::permute(const std::vector<std::uint32_t>& order) {
+void TurbulentStressField::permute(const std::vector<std::uint32_t>& order, std::vector<double>& scratch) {
   if (tau_.empty()) return;
-  // One component at a time through a column of doubles: a pass reads only the component it writes.
+  // One component at a time: a pass reads only the component it writes.
   const std::size_t old_size = tau_.size(), m = order.size();
-  if (m > column_.capacity()) column_.reserve(m + m / 16);
-  column_.resize(m);
+  if (m > scratch.capacity()) scratch.reserve(m + m / 16);
+  scratch.resize(m);
   if (m > tau_.capacity()) tau_.reserve(m + m / 16);
   tau_.resize(std::max(old_size, m), Stress{0.0, 0.0, 0.0});
   for (double Stress::*c : {&Stress::xx, &Stress::xz, &Stress::zz}) {
-    for (std::size_t i = 0; i < m; ++i) column_[i] = order[i] < old_size ? tau_[order[i]].*c : 0.0;
-    for (std::size_t i = 0; i < m; ++i) tau_[i].*c = column_[i];
+    for (std::size_t i = 0; i < m; ++i) scratch[i] = order[i] < old_size ? tau_[order[i]].*c : 0.0;
+    for (std::size_t i = 0; i < m; ++i) tau_[i].*c = scratch[i];
   }
   tau_.resize(m);
 }

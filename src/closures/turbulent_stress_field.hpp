@@ -17,8 +17,9 @@ class TurbulentStressField {
   void begin_sweep(std::size_t n);
   // After it: the stress of every fluid particle from its gradient (zero on the others).
   void finish_sweep(const ParticleSet& ps, const TurbulenceClosure& closure);
-  // Carries the stress along when the neighbour list reorders the particles.
-  void permute(const std::vector<std::uint32_t>& order);
+  // Carries the stress along when the neighbour list reorders the particles, one component at a time
+  // through scratch (one double a particle; NeighbourList::scratch).
+  void permute(const std::vector<std::uint32_t>& order, std::vector<double>& scratch);
   // "modelled_shear_stress", rho nu_t (du/dz + dw/dx) = -tau_xz (Pa), from the last sweep.
   void add_snapshot_field(std::size_t n, std::vector<io::ScalarField>& fields);
   // Points a group with the stress term at this field: it reads the stress and sums the gradient.
@@ -35,7 +36,7 @@ class TurbulentStressField {
  private:
   std::vector<Stress> tau_;  // paper's sign (sph_terms.hpp)
   std::vector<VelocityGradient> grad_;
-  std::vector<double> column_;  // one double a particle: the snapshot's shear stress, and permute's scratch
+  std::vector<double> column_;  // the snapshot's shear stress
 };
 
 }  // namespace gs

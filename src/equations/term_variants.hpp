@@ -14,5 +14,8 @@ enum class SkeletonForce { AsPrinted, Vertical };
 enum class KernelGradient { Plain, Corrected };
 // Eq. (2)'s symmetric pressure gradient, or the Taylor-series-consistent one (corrected_terms.hpp).
 enum class PressureGradient { Symmetric, Consistent };
+// Continuity (Eq. 1) as printed, or with the density diffusion of delta-SPH between fluid particles
+// (sph_terms.hpp, density_diffusion_term; wcsph.density_diffusion, not in the paper).
+enum class DensityDiffusion { Off, Delta };
 
 }  // namespace gs

@@ -20,7 +20,7 @@ namespace gs::io {
 namespace {
 
 // Bumped whenever the content changes, so that a run never resumes from a checkpoint it misreads.
-constexpr std::uint64_t format_version = 4;
+constexpr std::uint64_t format_version = 5;
 
 // The checksums are of the values' little-endian bytes, which are their bytes in memory here.
 static_assert(std::endian::native == std::endian::little, "checkpoint checksums assume a little-endian machine");

@@ -14,11 +14,6 @@ namespace {
 // and wall density changes only through fluid.
 bool interacts(Kind a, Kind b) { return a == Kind::Fluid || b == Kind::Fluid; }
 constexpr int max_blocks = 16;
-// Copies a position array, growing by a small margin as the list's own arrays do.
-void keep_copy(const std::vector<double>& from, std::vector<double>& to) {
-  if (from.size() > to.capacity()) to.reserve(from.size() + from.size() / 16);
-  to.assign(from.begin(), from.end());
-}
 }  // namespace
 
 NeighbourList::NeighbourList(double support, double skin) : support_(support), radius_(support * (1.0 + skin)) {
@@ -101,8 +96,6 @@ void NeighbourList::build(ParticleSet& ps, const Domain& domain) {
   }
   build_pairs(ps, domain);
   build_blocks();
-  keep_copy(ps.x, x_built_);
-  keep_copy(ps.z, z_built_);
   moved_ = 0.0;
   built_ = true;
   ++builds_;
@@ -113,11 +106,11 @@ void NeighbourList::save(io::CheckpointWriter& w) const {
   w.count("builds", builds_);
   w.real("moved", moved_);
   w.real("last_step", last_step_);
-  // The cells as laid out over the particles before the build dropped the removed ones.
   w.reals("cells",
           std::vector<double>{x0_, z0_, cell_x_, cell_z_, static_cast<double>(ncol_), static_cast<double>(nrow_)});
-  w.reals("x", x_built_);
-  w.reals("z", z_built_);
+  w.ids("cell_start", cell_start_);
+  w.ids("offsets", offsets_);
+  w.ids("partners", partners_);
   w.reals("scale", scale_);
 }
 
@@ -128,13 +121,16 @@ void NeighbourList::load(const io::CheckpointReader& r, ParticleSet& ps, const D
   last_step_ = r.real("last_step");
   if (!built_) return;
   const std::vector<double> cells = r.reals("cells");
-  x_built_ = r.reals("x");
-  z_built_ = r.reals("z");
+  cell_start_ = r.ids("cell_start");
+  offsets_ = r.ids("offsets");
+  partners_ = r.ids("partners");
   scale_ = r.reals("scale");
   const std::size_t n = ps.size();
-  if (cells.size() != 6 || x_built_.size() != n || z_built_.size() != n || scale_.size() != (scaled_ ? n : 0))
-    throw std::runtime_error(
-        fmt::format("{}: the checkpoint's neighbour list is not of its {} particles", r.path().string(), n));
+  const auto not_of_its_particles = [&](const char* why) {
+    return std::runtime_error(fmt::format("{}: the checkpoint's neighbour list is not of its {} particles: {}",
+                                          r.path().string(), n, why));
+  };
+  if (cells.size() != 6) throw not_of_its_particles("its cells are not six values");
   periodic_ = domain.periodic_x;
   periodic_z_ = domain.periodic_z;
   x0_ = cells[0];
@@ -143,49 +139,36 @@ void NeighbourList::load(const io::CheckpointReader& r, ParticleSet& ps, const D
   cell_z_ = cells[3];
   ncol_ = static_cast<int>(cells[4]);
   nrow_ = static_cast<int>(cells[5]);
-  // Sorting the particles at the positions of the last build leaves them where they are (the sort is
-  // stable), so that the pairs come out as that build found them.
-  std::swap(ps.x, x_built_);
-  std::swap(ps.z, z_built_);
-  sort_by_cell(ps, domain);
-  bool in_order = order_.size() == n;
-  for (std::size_t i = 0; in_order && i < n; ++i) in_order = order_[i] == i;
-  if (in_order) build_pairs(ps, domain);
-  std::swap(ps.x, x_built_);
-  std::swap(ps.z, z_built_);
-  if (!in_order)
-    throw std::runtime_error(
-        fmt::format("{}: the particles are not in the order of the checkpoint's neighbour list", r.path().string()));
+  if (ncol_ < 1 || nrow_ < 1 || cell_start_.size() != static_cast<std::size_t>(ncol_) * nrow_ + 1 ||
+      cell_start_.front() != 0 || cell_start_.back() != n || !std::is_sorted(cell_start_.begin(), cell_start_.end()))
+    throw not_of_its_particles("its cells do not hold them");
+  if (offsets_.size() != n + 1 || offsets_.front() != 0 || offsets_.back() != partners_.size() ||
+      !std::is_sorted(offsets_.begin(), offsets_.end()))
+    throw not_of_its_particles("its pair offsets do not fit them");
+  if (std::any_of(partners_.begin(), partners_.end(), [&](std::uint32_t b) { return b >= n; }))
+    throw not_of_its_particles("a pair names a particle beyond them");
+  if (scale_.size() != (scaled_ ? n : 0)) throw not_of_its_particles("its smoothing scales are not one a particle");
+  order_.clear();
   build_blocks();
 }
 
 void NeighbourList::sort_by_cell(ParticleSet& ps, const Domain& domain) {
   const std::size_t n = ps.size();
   const std::size_t ncell = static_cast<std::size_t>(ncol_) * nrow_;
-  constexpr auto removed = std::numeric_limits<std::uint32_t>::max();
-  cell_of_.resize(n);
+  auto cell_of = [&](std::size_t i) {
+    return static_cast<std::uint32_t>(column_of(domain.wrap_x(ps.x[i])) * nrow_ + row_of(domain.wrap_z(ps.z[i])));
+  };
   cell_start_.assign(ncell + 1, 0);
-  for (std::size_t i = 0; i < n; ++i) {
-    if (ps.kind[i] == Kind::Removed) {
-      cell_of_[i] = removed;
-      continue;
-    }
-    const auto c =
-        static_cast<std::uint32_t>(column_of(domain.wrap_x(ps.x[i])) * nrow_ + row_of(domain.wrap_z(ps.z[i])));
-    cell_of_[i] = c;
-    ++cell_start_[c + 1];
-  }
+  for (std::size_t i = 0; i < n; ++i)
+    if (ps.kind[i] != Kind::Removed) ++cell_start_[cell_of(i) + 1];
   for (std::size_t c = 0; c < ncell; ++c) cell_start_[c + 1] += cell_start_[c];
   // Stable counting sort: particles keep their relative order inside a cell (determinism). Removed
   // particles are left out, so the set shrinks.
   order_.resize(cell_start_.back());
   fill_.assign(cell_start_.begin(), cell_start_.end() - 1);
   for (std::size_t i = 0; i < n; ++i)
-    if (cell_of_[i] != removed) order_[fill_[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
-  ps.permute(order_, scratch_, id_scratch_);
-  cell_of_.resize(order_.size());
-  for (std::size_t c = 0; c < ncell; ++c)
-    for (std::uint32_t i = cell_start_[c]; i < cell_start_[c + 1]; ++i) cell_of_[i] = static_cast<std::uint32_t>(c);
+    if (ps.kind[i] != Kind::Removed) order_[fill_[cell_of(i)]++] = static_cast<std::uint32_t>(i);
+  ps.permute(order_, scratch_);
 }
 
 void NeighbourList::build_blocks() {
@@ -233,10 +216,15 @@ void NeighbourList::for_each_forward_candidate(std::uint32_t a, int col, int row
 void NeighbourList::build_pairs(const ParticleSet& ps, const Domain& domain) {
   const std::size_t n = ps.size();
   const double r2max = radius_ * radius_;
+  const int ncell = ncol_ * nrow_;
   offsets_.assign(n + 1, 0);
-  auto visit = [&](std::uint32_t a, auto&& emit) {
-    const int col = static_cast<int>(cell_of_[a]) / nrow_;
-    const int row = static_cast<int>(cell_of_[a]) % nrow_;
+  // Calls visit(a, col, row) for every particle, cell by cell.
+  auto for_each_particle = [&](auto&& visit) {
+#pragma omp parallel for schedule(static)
+    for (int c = 0; c < ncell; ++c)
+      for (std::uint32_t a = cell_start_[c]; a < cell_start_[c + 1]; ++a) visit(a, c / nrow_, c % nrow_);
+  };
+  auto partners_of = [&](std::uint32_t a, int col, int row, auto&& emit) {
     for_each_forward_candidate(a, col, row, [&](std::uint32_t b) {
       if (!interacts(ps.kind[a], ps.kind[b])) return;
       const double dx = domain.wrap_dx(ps.x[a] - ps.x[b]);
@@ -245,28 +233,25 @@ void NeighbourList::build_pairs(const ParticleSet& ps, const Domain& domain) {
       if (dx * dx + dz * dz < r2max * sab * sab) emit(b);
     });
   };
-#pragma omp parallel for schedule(static)
-  for (std::size_t a = 0; a < n; ++a) {
+  for_each_particle([&](std::uint32_t a, int col, int row) {
     std::uint32_t count = 0;
-    visit(static_cast<std::uint32_t>(a), [&](std::uint32_t) { ++count; });
+    partners_of(a, col, row, [&](std::uint32_t) { ++count; });
     offsets_[a + 1] = count;
-  }
+  });
   for (std::size_t a = 0; a < n; ++a) offsets_[a + 1] += offsets_[a];
   // Grow by a small margin, not the doubling of std::vector::resize: the list is the largest array.
   if (offsets_[n] > partners_.capacity()) partners_.reserve(offsets_[n] + offsets_[n] / 16);
   partners_.resize(offsets_[n]);
-#pragma omp parallel for schedule(static)
-  for (std::size_t a = 0; a < n; ++a) {
+  for_each_particle([&](std::uint32_t a, int col, int row) {
     std::uint32_t k = offsets_[a];
-    visit(static_cast<std::uint32_t>(a), [&](std::uint32_t b) { partners_[k++] = b; });
-  }
+    partners_of(a, col, row, [&](std::uint32_t b) { partners_[k++] = b; });
+  });
 }
 
 std::size_t NeighbourList::bytes() const {
-  return sizeof(std::uint32_t) *
-             (cell_start_.capacity() + fill_.capacity() + cell_of_.capacity() + offsets_.capacity() +
-              partners_.capacity() + block_begin_.capacity() + order_.capacity() + id_scratch_.capacity()) +
-         sizeof(double) * (scratch_.capacity() + scale_.capacity() + x_built_.capacity() + z_built_.capacity());
+  return sizeof(std::uint32_t) * (cell_start_.capacity() + fill_.capacity() + offsets_.capacity() +
+                                   partners_.capacity() + block_begin_.capacity() + order_.capacity()) +
+         sizeof(double) * (scratch_.capacity() + scale_.capacity());
 }
 
 }  // namespace gs

@@ -7,9 +7,8 @@
 // (same cell with b > a, the cell above, and the three cells of the next column).
 // The list stays valid while no particle has moved more than half the skin.
 //
-// A checkpoint holds the cells, positions and smoothing scales of the last build: since the particles
-// are still in the order that build sorted them into, building again from those sorts nothing and
-// finds the same pairs in the same order, so that a resumed run sums exactly as the uninterrupted one.
+// A checkpoint holds the cells, pairs and smoothing scales of the last build (the particles are still in
+// the order that build sorted them into), so that a resumed run sums exactly as the uninterrupted one.
 //
 // Pairs are grouped in blocks of whole cell columns. A pair stored in block k touches only
 // blocks k and k+1 (cyclically when periodic), so even blocks and then odd blocks can be
@@ -67,6 +66,9 @@ class NeighbourList {
   // The reordering of the last build: new index i held old index last_order()[i]. Arrays that a
   // scheme keeps from step to step must be permuted with it.
   [[nodiscard]] const std::vector<std::uint32_t>& last_order() const { return order_; }
+  // One column of doubles that build() permutes the particles through and leaves holding nothing of
+  // use: arrays kept in particle order may permute themselves through it after a build.
+  [[nodiscard]] std::vector<double>& scratch() { return scratch_; }
   [[nodiscard]] std::size_t pair_count() const { return partners_.size(); }
   [[nodiscard]] std::size_t bytes() const;
 
@@ -103,13 +105,10 @@ class NeighbourList {
   int ncol_ = 1, nrow_ = 1;
   std::vector<std::uint32_t> cell_start_;  // size ncol*nrow + 1
   std::vector<std::uint32_t> fill_;        // the counting sort's next slot per cell
-  std::vector<std::uint32_t> cell_of_;     // cell of each (sorted) particle
   std::vector<std::uint32_t> offsets_, partners_, block_begin_;
   std::vector<std::uint32_t> order_;
-  std::vector<double> scratch_;
-  std::vector<std::uint32_t> id_scratch_;
-  std::vector<double> scale_;              // h_a / h per particle when scaled_
-  std::vector<double> x_built_, z_built_;  // the positions of the last build, for checkpoints
+  std::vector<double> scratch_;  // the permutation's column (scratch())
+  std::vector<double> scale_;    // h_a / h per particle when scaled_
 };
 
 template <class Fn>

@@ -33,8 +33,7 @@ void ParticleSet::add(Kind k, double x0, double z0, double mass, double density,
   id.push_back(next_id++);
 }
 
-void ParticleSet::permute(std::span<const std::uint32_t> order, std::vector<double>& scratch,
-                          std::vector<std::uint32_t>& id_scratch) {
+void ParticleSet::permute(std::span<const std::uint32_t> order, std::vector<double>& scratch) {
   const std::size_t n = order.size();  // may be fewer than size(): particles left out are dropped
   for (auto* v : {&x, &z, &u, &w, &rho, &p, &m, &phi}) {
     auto& a = *v;
@@ -43,12 +42,14 @@ void ParticleSet::permute(std::span<const std::uint32_t> order, std::vector<doub
     for (std::size_t i = 0; i < n; ++i) scratch[i] = a[order[i]];
     std::swap(a, scratch);
   }
-  std::vector<Kind> k(n);
-  for (std::size_t i = 0; i < n; ++i) k[i] = kind[order[i]];
-  kind.swap(k);
-  id_scratch.resize(n);
-  for (std::size_t i = 0; i < n; ++i) id_scratch[i] = id[order[i]];
-  std::swap(id, id_scratch);
+  // The kinds and the ids pass through the same column: a double holds every 32-bit count exactly.
+  scratch.resize(n);
+  for (std::size_t i = 0; i < n; ++i) scratch[i] = static_cast<double>(kind[order[i]]);
+  kind.resize(n);
+  for (std::size_t i = 0; i < n; ++i) kind[i] = static_cast<Kind>(scratch[i]);
+  for (std::size_t i = 0; i < n; ++i) scratch[i] = id[order[i]];
+  id.resize(n);
+  for (std::size_t i = 0; i < n; ++i) id[i] = static_cast<std::uint32_t>(scratch[i]);
 }
 
 std::size_t ParticleSet::count(Kind k) const {

@@ -38,9 +38,8 @@ struct ParticleSet {
   // Appends a particle at rest with zero pressure and the next id.
   void add(Kind k, double x0, double z0, double mass, double density, double porosity = 1.0);
   // Reorders every array so that new index i holds old index order[i]; particles not in order are
-  // dropped. scratch and id_scratch are reused storage.
-  void permute(std::span<const std::uint32_t> order, std::vector<double>& scratch,
-               std::vector<std::uint32_t>& id_scratch);
+  // dropped. scratch is reused storage, one double a particle; it is left holding nothing of use.
+  void permute(std::span<const std::uint32_t> order, std::vector<double>& scratch);
   [[nodiscard]] std::size_t count(Kind k) const;
 };
 

@@ -17,7 +17,7 @@ StepInfo StepDriver::step(SimState& state) {
   ctx_.times.start();
   if (rebuild_neighbours_if_needed(state)) {
     const std::vector<std::uint32_t>& order = state.neighbours.last_order();
-    ctx_.stress.permute(order);
+    ctx_.stress.permute(order, state.neighbours.scratch());
     scheme_.reordered(order);
   }
   const std::size_t n = ps.size();
