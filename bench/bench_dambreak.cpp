@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-#include "geometry/layouts.hpp"
+#include "geometry/presets.hpp"
 #include "sim/step_driver.hpp"
 #include "wcsph/wcsph_scheme.hpp"
 

@@ -12,6 +12,7 @@
 #include "case/validation.hpp"
 #include "column/column_model.hpp"
 #include "geometry/layouts.hpp"
+#include "geometry/presets.hpp"
 #include "geometry/open_channel.hpp"
 #include "geometry/shapes_layout.hpp"
 #include "observers/dam_break.hpp"

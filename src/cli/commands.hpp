@@ -21,8 +21,13 @@ struct CaseArgs {
   std::vector<std::string> overrides;
 };
 
+struct CheckArgs {
+  CaseArgs case_args;
+  bool expand = false;  // print the case with its preset layout written as shapes (case/expand.hpp)
+};
+
 // `gravelsph check CASE`: loads and sets up the case as `run` does, and runs nothing.
-int check(const CaseArgs& a);
+int check(const CheckArgs& a);
 
 // What `run` is asked to do: a case into a new folder, or the continuation of a run folder.
 struct RunArgs {

@@ -1,5 +1,5 @@
 // gravelsph: SPH for turbulent open-channel flow over and within porous gravel beds.
-//   gravelsph check CASE [--set key=value]...
+//   gravelsph check CASE [--set key=value]... [--expand]
 //   gravelsph run CASE [--out DIR] [--threads N] [--set key=value]... [--overwrite]
 //   gravelsph run --resume RUN [--threads N] [--set numerics.end_time=T]
 //   gravelsph column CASE [--discharge q] [--out FILE] [--cells N] [--fit KEY]
@@ -64,10 +64,13 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_version_flag("--version", version_text(), "print the version and the commit it was built from");
   app.footer(exit_contract);
-  CaseArgs check_args;
+  CheckArgs check_args;
   RunArgs run_args;
   auto* check_cmd = app.add_subcommand("check", "validate a case file without running it");
-  add_case_args(check_cmd, check_args);
+  add_case_args(check_cmd, check_args.case_args);
+  check_cmd->add_flag("--expand", check_args.expand,
+                      "print the case with every parameter, its built-in tank layout (dam_break, still_water) "
+                      "written as the shapes it is built from, to copy and change");
   auto* run_cmd = app.add_subcommand("run", "run a case, or continue a run from its checkpoint");
   auto* case_opt = run_cmd->add_option("CASE", run_args.case_args.file, "case file (TOML)")->check(CLI::ExistingFile);
   run_cmd->add_option("--set", run_args.case_args.overrides,

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "case/case_schema.hpp"
+#include "case/expand.hpp"
 #include "case/resume.hpp"
 #include "case/setup.hpp"
 #include "cli/commands.hpp"
@@ -241,9 +242,14 @@ std::string duration(double seconds) {
 
 }  // namespace
 
-int check(const CaseArgs& a) {
+int check(const CheckArgs& args) {
+  const CaseArgs& a = args.case_args;
   const auto c = config::CaseFile::load(a.file, case_schema(), a.overrides);
   auto s = set_up(c);
+  if (args.expand) {
+    fmt::print("{}", expanded_case(c));
+    return exit_success;
+  }
   fmt::print("{}: valid. {}; {}; {}\n", a.file, s.description, particle_counts(s.state->particles),
              s.scheme->summary());
   const RunCost cost = s.cost;

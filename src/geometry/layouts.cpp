@@ -26,19 +26,6 @@ int lattice_count(double length, double l0, const char* what) {
 
 namespace {
 
-// Fluid on the lattice points (i l0, j l0), i in [1, nx], j in [1, nz]; `pressure(x, z)` gives its hydrostatic
-// pressure.
-template <class Pressure>
-void add_fluid_block(ParticleSet& ps, int nx, int nz, double l0, double rho0, Pressure&& pressure) {
-  const double mass = rho0 * l0 * l0;
-  for (int i = 1; i <= nx; ++i)
-    for (int j = 1; j <= nz; ++j) {
-      const double x = i * l0, z = j * l0;
-      ps.add(Kind::Fluid, x, z, mass, rho0);
-      ps.p.back() = pressure(x, z);
-    }
-}
-
 // A horizontal wall of a periodic channel with its surface at z_surface: nx particles a row, spaced l0
 // from x = l0/2, in layers k l0 beyond the surface (side = -1 below it, +1 above); pressure(z) sets p.
 template <class Pressure>
@@ -58,47 +45,6 @@ void check_walls(const WallSpec& walls) {
 }
 
 }  // namespace
-
-Layout dam_break_layout(const DamBreakSpec& s, const WallSpec& walls, const FluidProperties& fluid) {
-  check_walls(walls);
-  const double l0 = walls.l0;
-  const int ncx = lattice_count(s.column_width, l0, "geometry.column_width");
-  const int ncz = lattice_count(s.column_height, l0, "geometry.column_height");
-  const int ntx = lattice_count(s.tank_length, l0, "geometry.tank_length");
-  const int ntz = lattice_count(s.tank_height, l0, "geometry.tank_height");
-  if (ncx >= ntx) throw std::invalid_argument("geometry.column_width must be smaller than geometry.tank_length");
-  const double g = std::abs(fluid.gz), rho0 = fluid.rho0, a = s.column_width;
-  const double H = s.column_height + 0.5 * l0;  // free surface half a spacing above the top row
-  Layout out;
-  auto& ps = out.particles;
-  ps.reserve(static_cast<std::size_t>(ncx) * ncz + 2u * walls.layers * (ntx + ntz + 2u * walls.layers));
-  // Hydrostatic below the column (and in the wall behind it), atmospheric elsewhere.
-  auto pressure = [&](double x, double z) { return x <= a ? rho0 * g * std::max(0.0, H - z) : 0.0; };
-  add_fluid_block(ps, ncx, ncz, l0, rho0, pressure);
-  add_tank_walls(ps, ntx, ntz, walls, rho0, pressure);
-  out.domain = Domain{};
-  out.reference_speed = std::sqrt(2.0 * g * H);
-  out.description =
-      fmt::format("dam break: column {:.4g} m x {:.4g} m in a tank {:.4g} m long", a, s.column_height, s.tank_length);
-  return out;
-}
-
-Layout still_water_layout(const StillWaterSpec& s, const WallSpec& walls, const FluidProperties& fluid) {
-  check_walls(walls);
-  const double l0 = walls.l0;
-  const int nx = lattice_count(s.tank_length, l0, "geometry.tank_length");
-  const int nz = lattice_count(s.water_depth, l0, "geometry.water_depth");
-  const int ntz = lattice_count(s.tank_height, l0, "geometry.tank_height");
-  const double g = std::abs(fluid.gz), rho0 = fluid.rho0, H = s.water_depth + 0.5 * l0;
-  Layout out;
-  auto& ps = out.particles;
-  auto pressure = [&](double, double z) { return rho0 * g * std::max(0.0, H - z); };
-  add_fluid_block(ps, nx - 1, nz, l0, rho0, pressure);
-  add_tank_walls(ps, nx, ntz, walls, rho0, pressure);
-  out.reference_speed = std::sqrt(2.0 * g * H);
-  out.description = fmt::format("still water: depth {:.4g} m in a tank {:.4g} m long", s.water_depth, s.tank_length);
-  return out;
-}
 
 Layout standing_wave_layout(const StandingWaveSpec& s, const WallSpec& walls, const FluidProperties& fluid) {
   check_walls(walls);

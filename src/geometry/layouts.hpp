@@ -25,19 +25,6 @@ struct WallSpec {
   int layers;
 };
 
-// Dam break: a column column_width x column_height (as many lattice columns and rows) against the
-// left wall of a tank tank_length long with walls tank_height high (open top).
-struct DamBreakSpec {
-  double column_width, column_height, tank_length, tank_height;
-};
-Layout dam_break_layout(const DamBreakSpec& spec, const WallSpec& walls, const FluidProperties& fluid);
-
-// Still water, water_depth / l0 rows deep, in a tank tank_length long with walls tank_height high.
-struct StillWaterSpec {
-  double tank_length, water_depth, tank_height;
-};
-Layout still_water_layout(const StillWaterSpec& spec, const WallSpec& walls, const FluidProperties& fluid);
-
 // The first mode of a standing wave in a closed tank tank_length L long with walls tank_height high:
 // fluid at rest, its surface at eta(x) = mean_depth + amplitude cos(pi x / L). Each lattice column
 // x = i l0 holds n = floor(mean_depth / l0) rows, spaced dz = eta(x) / (n + 1/2) so that its surface
