@@ -167,6 +167,27 @@ TEST(Checkpoint, RestoresTheParticlesTheNeighbourListAndTheFixesExactly) {
   EXPECT_EQ(b->neighbours.partners(), a->neighbours.partners());
 }
 
+TEST(Checkpoint, ANeighbourListOfOtherParticlesIsRefusedSayingWhy) {
+  TempDir dir;
+  auto a = channel();
+  a->neighbours.build(a->particles, a->domain);
+  save(dir.path() / "checkpoint.h5", *a);
+  gs::ParticleSet fewer;  // all but the last particle
+  const auto& ps = a->particles;
+  for (std::size_t i = 0; i + 1 < ps.size(); ++i) fewer.add(ps.kind[i], ps.x[i], ps.z[i], ps.m[i], ps.rho[i], ps.phi[i]);
+  gs::NeighbourList list = a->neighbours;
+  const gs::io::CheckpointReader r(dir.path() / "checkpoint.h5");
+  try {
+    list.load(r.section("state").section("neighbours"), fewer, a->domain);
+    FAIL() << "a list of " << ps.size() << " particles was taken for " << fewer.size();
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("neighbour list is not of its " + std::to_string(fewer.size()) +
+                                         " particles: its cells do not hold them"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(Checkpoint, KeepsTheParticleIdsAndGivesTheSameNewOnes) {
   TempDir dir;
   auto a = channel();

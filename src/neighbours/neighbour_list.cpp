@@ -114,7 +114,7 @@ void NeighbourList::save(io::CheckpointWriter& w) const {
   w.reals("scale", scale_);
 }
 
-void NeighbourList::load(const io::CheckpointReader& r, ParticleSet& ps, const Domain& domain) {
+void NeighbourList::load(const io::CheckpointReader& r, const ParticleSet& ps, const Domain& domain) {
   built_ = r.count("built") != 0;
   builds_ = r.count("builds");
   moved_ = r.real("moved");

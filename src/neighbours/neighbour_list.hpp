@@ -73,9 +73,9 @@ class NeighbourList {
   [[nodiscard]] std::size_t bytes() const;
 
   void save(io::CheckpointWriter& w) const;
-  // Rebuilds the list that save() saw, for particles in the order they then had (their count and
-  // kinds unchanged since). Throws std::runtime_error if the checkpoint does not fit them.
-  void load(const io::CheckpointReader& r, ParticleSet& ps, const Domain& domain);
+  // Restores the list that save() saw, for particles in the order they then had (their count and
+  // kinds unchanged since). Throws std::runtime_error if the checkpoint's cells or pairs do not fit them.
+  void load(const io::CheckpointReader& r, const ParticleSet& ps, const Domain& domain);
 
   // Calls f(b) for every particle b whose cell lies within one cell of the point (x, z); the caller
   // checks the distance (use Domain::wrap_dx and wrap_dz). Valid for distances up to support() times the largest
