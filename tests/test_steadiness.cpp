@@ -1,5 +1,6 @@
 // Steadiness by 5 s blocks (Section 5.1's 2 %): a flow steady from a block on, one that changes later,
-// and the lone snapshot at the end time, which is a sample and not a block.
+// the lone snapshot at the end time, which is a sample and not a block, and blocks that keep to their
+// grid when the snapshots run late.
 #include <gtest/gtest.h>
 
 #include <vector>
@@ -46,6 +47,23 @@ TEST(BlockSteadiness, TheLoneSnapshotAtTheEndIsNotABlock) {
   const gs::BlockSteadiness st = gs::block_steadiness(s.t, s.a, s.b);
   EXPECT_DOUBLE_EQ(st.from, 0.0);
   EXPECT_DOUBLE_EQ(st.last_change_a, 0.0);
+}
+
+TEST(BlockSteadiness, BlocksKeepToTheirGridWhenTheSnapshotsRunLate) {
+  // Snapshots every 0.5 s, each written a little later than its time (the first step after it), by up
+  // to 1e-4 s; a depth alternating by 10 % between the blocks 0-5, 5-10, ... A block chained from its
+  // first snapshot takes an eleventh one when that one ran later than the next block's last, and the
+  // blocks drift out of phase with the alternation (from 20.5 s on here: last change 7.9 %).
+  Series s;
+  for (int k = 0; k <= 60; ++k) {
+    const double nominal = 0.5 * k;
+    s.t.push_back(nominal + 1e-4 * ((3 * k) % 7) / 6.0);
+    s.a.push_back(static_cast<int>(nominal / 5.0) % 2 == 0 ? 1.0 : 1.1);
+    s.b.push_back(1.0);
+  }
+  const gs::BlockSteadiness st = gs::block_steadiness(s.t, s.a, s.b);
+  EXPECT_LT(st.from, 0.0);
+  EXPECT_NEAR(st.last_change_a, 0.1, 1e-12);  // the block 25-30 at 1.1 after 20-25 at 1.0
 }
 
 }  // namespace

@@ -7,16 +7,22 @@ namespace gs {
 BlockSteadiness block_steadiness(const std::vector<double>& t, const std::vector<double>& a,
                                  const std::vector<double>& b) {
   std::vector<double> start, mean_a, mean_b;
+  // A snapshot is written at the first step at or after its time, so the times run a little late, by
+  // more at each block: the blocks stay on their grid, and a sample moved back by half the mean sampling
+  // interval falls in the block of its nominal time.
+  const double margin = t.size() > 1 ? 0.5 * (t.back() - t.front()) / static_cast<double>(t.size() - 1) : 0.0;
+  auto block_of = [&](std::size_t k) { return std::floor((t[k] - t.front() + margin) / block_span); };
   for (std::size_t k = 0; k < t.size();) {
-    const double t0 = t[k];
+    const double block = block_of(k);
+    const std::size_t first = k;
     double sa = 0.0, sb = 0.0;
     int n = 0;
-    for (; k < t.size() && t[k] < t0 + block_span - 1e-9; ++k, ++n) {
+    for (; k < t.size() && block_of(k) == block; ++k, ++n) {
       sa += a[k];
       sb += b[k];
     }
-    if (!start.empty() && k == t.size() && t[k - 1] - t0 < 0.5 * block_span) break;
-    start.push_back(t0);
+    if (!start.empty() && k == t.size() && t[k - 1] - t[first] < 0.5 * block_span) break;
+    start.push_back(t.front() + block * block_span);
     mean_a.push_back(sa / n);
     mean_b.push_back(sb / n);
   }

@@ -1,8 +1,8 @@
 #pragma once
 // Steadiness of a run's series at the measuring section (paper Section 5.1: the flow is steady when the
 // changes of the water depth and of the depth-averaged velocity at X_m are under 2 %). The series are
-// averaged over consecutive blocks of block_span seconds from their first sample; a change is the
-// relative difference of a block's mean from the one before.
+// averaged over blocks of block_span seconds on a grid from their first sample, [t_0 + k span,
+// t_0 + (k + 1) span); a change is the relative difference of a block's mean from the one before.
 #include <limits>
 #include <vector>
 
