@@ -11,6 +11,8 @@ void set_outlet_wall_pressure(SimState& state, const OpenBoundary& boundary, con
   const double h = state.discretisation.h;
   const double rho_g = state.fluid.rho0 * std::abs(state.fluid.gz);
   const std::vector<double>& scale = state.neighbours.smoothing_scale();
+  const bool widest_pair = boundary.relaxing_factor == RelaxingFactor::None;
+  const double s_max = state.neighbours.largest_smoothing_scale();
   const std::size_t n = ps.size();
   with_kernel(state.discretisation.kernel, h, [&](const auto& kernel) {
     using Kernel = std::decay_t<decltype(kernel)>;
@@ -18,7 +20,8 @@ void set_outlet_wall_pressure(SimState& state, const OpenBoundary& boundary, con
     for (std::size_t w = 0; w < n; ++w) {
       if (ps.kind[w] != Kind::Wall) continue;
       const double sw = scale.empty() ? 1.0 : scale[w];
-      if (ps.x[w] + kernel.support() * sw <= boundary.line) continue;
+      const double reach = kernel.support() * (widest_pair ? 0.5 * (sw + s_max) : sw);
+      if (ps.x[w] + reach <= boundary.line) continue;
       double sum_w = 0.0, sum_p = 0.0;
       state.neighbours.for_each_candidate(ps.x[w], ps.z[w], state.domain, [&](std::uint32_t f) {
         if (ps.kind[f] != Kind::Fluid) return;

@@ -57,6 +57,8 @@ class NeighbourList {
   [[nodiscard]] double support() const { return support_; }
   // Per particle (sorted order) h_a / h of the last build; empty when the smoothing length is uniform.
   [[nodiscard]] const std::vector<double>& smoothing_scale() const { return scale_; }
+  // The largest h_a / h a particle can have (1 when the smoothing length is uniform).
+  [[nodiscard]] double largest_smoothing_scale() const { return max_scale_; }
   [[nodiscard]] double radius() const { return radius_; }
   [[nodiscard]] const std::vector<std::uint32_t>& offsets() const { return offsets_; }
   [[nodiscard]] const std::vector<std::uint32_t>& partners() const { return partners_; }
