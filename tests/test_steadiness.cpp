@@ -53,7 +53,7 @@ TEST(BlockSteadiness, BlocksKeepToTheirGridWhenTheSnapshotsRunLate) {
   // Snapshots every 0.5 s, each written a little later than its time (the first step after it), by up
   // to 1e-4 s; a depth alternating by 10 % between the blocks 0-5, 5-10, ... A block chained from its
   // first snapshot takes an eleventh one when that one ran later than the next block's last, and the
-  // blocks drift out of phase with the alternation (from 20.5 s on here: last change 7.9 %).
+  // blocks drift out of phase with the alternation (here from 20.5 s on).
   Series s;
   for (int k = 0; k <= 60; ++k) {
     const double nominal = 0.5 * k;

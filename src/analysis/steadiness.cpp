@@ -7,9 +7,9 @@ namespace gs {
 BlockSteadiness block_steadiness(const std::vector<double>& t, const std::vector<double>& a,
                                  const std::vector<double>& b) {
   std::vector<double> start, mean_a, mean_b;
-  // A snapshot is written at the first step at or after its time, so the times run a little late, by
-  // more at each block: the blocks stay on their grid, and a sample moved back by half the mean sampling
-  // interval falls in the block of its nominal time.
+  // A snapshot is written at the first step at or after its time, so its time runs a little late: the
+  // blocks stay on their grid, and a snapshot moved back by half the mean sampling interval falls in the
+  // block of its nominal time.
   const double margin = t.size() > 1 ? 0.5 * (t.back() - t.front()) / static_cast<double>(t.size() - 1) : 0.0;
   auto block_of = [&](std::size_t k) { return std::floor((t[k] - t.front() + margin) / block_span); };
   for (std::size_t k = 0; k < t.size();) {
