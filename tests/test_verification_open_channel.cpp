@@ -1,9 +1,9 @@
 // The open channel of case B1-Q90 (cases/b1_q90.toml at l0 = 20 mm) with the porous inflow and the imaginary-wall
 // outflow. WCSPH runs 35 s and is analysed over 30-35 s, after its outlet wall has frozen (outflow.spin_up): the
-// flow is steady by the paper's 2 %, the discharge through the measuring section X_m is the inflow's q = Q / B_w
-// within 5 %, and the fluid mass held equals the mass at the start plus what came in less what went out, to
-// round-off, at every diagnostics time. The incompressible scheme runs 25 s, analysed over
-// 20-25 s: steady and uniform by the paper's 2 %, its pressure noise at most a fifth of WCSPH's (at this coarse
+// flow is steady within the block-to-block spread of this resolution's realisations, the discharge through the
+// measuring section X_m is the inflow's q = Q / B_w within 5 %, and the fluid mass held equals the mass at the
+// start plus what came in less what went out, to round-off, at every diagnostics time. The incompressible scheme
+// runs 25 s, analysed over 20-25 s: steady and uniform by the paper's 2 %, its pressure noise at most a fifth of WCSPH's (at this coarse
 // resolution), and its automatic wall makes the surface parallel to the bed.
 #include <gtest/gtest.h>
 

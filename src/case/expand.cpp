@@ -2,8 +2,8 @@
 
 #include <fmt/format.h>
 
+#include "case/setup.hpp"
 #include "config/schema.hpp"
-#include "geometry/presets.hpp"
 
 namespace gs {
 
@@ -51,13 +51,9 @@ std::string expanded_case(const config::CaseFile& c) {
   const double l0 = c.real("numerics.particle_spacing");
   ShapesSpec spec;
   if (type == "dam_break")
-    spec = dam_break_shapes({c.real("geometry.column_width"), c.real("geometry.column_height"),
-                             c.real("geometry.tank_length"), c.real("geometry.tank_height")},
-                            l0);
+    spec = dam_break_shapes(dam_break_spec(c), l0);
   else if (type == "still_water")
-    spec = still_water_shapes({c.real("geometry.tank_length"), c.real("geometry.water_depth"),
-                               c.real("geometry.tank_height")},
-                              l0);
+    spec = still_water_shapes(still_water_spec(c), l0);
   else
     throw config::CaseError({c.locate("geometry.type", fmt::format("\"{}\" has no shapes form to expand into: {}",
                                                                    type, no_shapes_form(type)))});

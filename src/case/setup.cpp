@@ -12,7 +12,6 @@
 #include "case/validation.hpp"
 #include "column/column_model.hpp"
 #include "geometry/layouts.hpp"
-#include "geometry/presets.hpp"
 #include "geometry/open_channel.hpp"
 #include "geometry/shapes_layout.hpp"
 #include "observers/dam_break.hpp"
@@ -160,6 +159,15 @@ OpenChannelSpec open_channel_spec(const config::CaseFile& c, const BedClosures& 
   return s;
 }
 
+DamBreakSpec dam_break_spec(const config::CaseFile& c) {
+  return {c.real("geometry.column_width"), c.real("geometry.column_height"), c.real("geometry.tank_length"),
+          c.real("geometry.tank_height")};
+}
+
+StillWaterSpec still_water_spec(const config::CaseFile& c) {
+  return {c.real("geometry.tank_length"), c.real("geometry.water_depth"), c.real("geometry.tank_height")};
+}
+
 namespace {
 
 Layout build_layout(const config::CaseFile& c, const FluidProperties& fluid, double l0,
@@ -168,13 +176,8 @@ Layout build_layout(const config::CaseFile& c, const FluidProperties& fluid, dou
   const WallSpec walls{l0, static_cast<int>(c.integer("geometry.wall_layers"))};
   const std::string& type = c.string("geometry.type");
   if (type == "shapes") return shapes_layout(shapes->spec, walls, fluid);
-  if (type == "dam_break")
-    return dam_break_layout({c.real("geometry.column_width"), c.real("geometry.column_height"),
-                             c.real("geometry.tank_length"), c.real("geometry.tank_height")},
-                            walls, fluid);
-  if (type == "still_water")
-    return still_water_layout(
-        {c.real("geometry.tank_length"), c.real("geometry.water_depth"), c.real("geometry.tank_height")}, walls, fluid);
+  if (type == "dam_break") return dam_break_layout(dam_break_spec(c), walls, fluid);
+  if (type == "still_water") return still_water_layout(still_water_spec(c), walls, fluid);
   if (type == "standing_wave")
     return standing_wave_layout({c.real("geometry.tank_length"), c.real("geometry.mean_depth"),
                                  c.real("geometry.wave_amplitude"), c.real("geometry.tank_height")},

@@ -9,6 +9,7 @@
 #include "closures/bed_closures.hpp"
 #include "config/case_file.hpp"
 #include "geometry/open_channel.hpp"
+#include "geometry/presets.hpp"
 #include "sim/runner.hpp"
 
 namespace gs {
@@ -39,5 +40,9 @@ double case_unit_discharge(const config::CaseFile& c);
 // The open channel's levels, discharge and proportions from [bed], [flow], [inflow], [geometry] and
 // [analysis] (geometry.type = "open_channel").
 OpenChannelSpec open_channel_spec(const config::CaseFile& c, const BedClosures& bed);
+
+// The tanks of geometry.type = "dam_break" and "still_water" from [geometry].
+DamBreakSpec dam_break_spec(const config::CaseFile& c);
+StillWaterSpec still_water_spec(const config::CaseFile& c);
 
 }  // namespace gs
